@@ -1,0 +1,17 @@
+# The generator: GiNaC side of eomc (model loading, symbolic routes, printing) and the eomc command.
+add_library(eomc_generator STATIC
+  model_error.cpp
+  load_model.cpp
+  symbols.cpp
+  linear_form.cpp
+  kinematics.cpp
+  lagrange_route.cpp
+  solve.cpp
+  print_equations.cpp
+  pipeline.cpp
+  cli.cpp)
+target_include_directories(eomc_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(eomc_generator PUBLIC PkgConfig::GINAC fmt::fmt tomlplusplus::tomlplusplus CLI11::CLI11)
+
+add_executable(eomc main.cpp)
+target_link_libraries(eomc PRIVATE eomc_generator)

@@ -1,0 +1,213 @@
+// The Lagrange route of eomc, from energies to M, C, K and input matrices.
+#include "lagrange_route.hpp"
+
+#include <fmt/format.h>
+
+#include "linear_form.hpp"
+#include "model_error.hpp"
+
+namespace eomc {
+
+namespace {
+
+using GiNaC::ex;
+
+// The motion symbols a deflection may contain: coordinates, plus road inputs where a ground
+// end moves.
+std::vector<GiNaC::symbol> with_road(const SymbolTable& s) {
+  std::vector<GiNaC::symbol> v = s.coordinates();
+  v.insert(v.end(), s.road().begin(), s.road().end());
+  return v;
+}
+
+const char* axis_letter(int i) { return i == 0 ? "X" : i == 1 ? "Y" : "Z"; }
+
+struct EnergyBuilder {
+  const SymbolTable& sym;
+  const Kinematics& kin;
+  Energies out{0, 0, 0, {}};
+
+  ex parse_param(const ExprText& e, const std::string& what) const {
+    return sym.parse(e, scope_parameters, what);
+  }
+
+  // A linear form in the coordinates: explicit text if given, else `from_points`.
+  ex deflection(const std::optional<ExprText>& text, const ex& from_points, const std::string& what,
+                const SourceLoc& element_loc) const {
+    if (!text) {
+      require_linear_form(from_points, sym.coordinates(), element_loc, what);
+      return from_points;
+    }
+    ex e = sym.parse(*text, scope_parameters | scope_coordinates, what);
+    require_linear_form(e, sym.coordinates(), text->loc, what);
+    return e;
+  }
+
+  void kinetic() {
+    for (const Body& b : sym.model().bodies) {
+      const auto& bm = kin.body(b.name);
+      ex vel2 = 0;
+      for (int i = 0; i < 3; ++i) vel2 += GiNaC::pow(sym.rate_of(bm.translation[i]), 2);
+      GiNaC::matrix w(3, 1);
+      for (int i = 0; i < 3; ++i) w(i, 0) = sym.rate_of(bm.rotation[i]);
+      ex rot = (w.transpose().mul(bm.inertia).mul(w))(0, 0);
+      out.T += GiNaC::numeric(1, 2) * (bm.mass * vel2 + rot);
+    }
+  }
+
+  void spring(const Element& e, const Spring& s) {
+    std::string who = fmt::format("element '{}'", e.name);
+    Vec3 d = axis_vector(s.direction);
+    ex geometric = dot(kin.displacement(s.ends[1]), d) - dot(kin.displacement(s.ends[0]), d);
+    ex elong = deflection(s.deflection, geometric, who + " deflection", e.loc);
+    if (s.input) {
+      // The ground end moves by the input along the direction.
+      ex y = sym.road_input(*s.input);
+      elong += s.ends[0].is_ground() ? -y : y;
+    }
+    require_linear_form(elong, with_road(sym), e.loc, who + " elongation");
+    ex k = parse_param(s.stiffness, who + " stiffness");
+    out.V += GiNaC::numeric(1, 2) * k * GiNaC::pow(elong, 2);
+    if (s.damping) {
+      ex c = parse_param(*s.damping, who + " damping");
+      out.F += GiNaC::numeric(1, 2) * c * GiNaC::pow(sym.rate_of(elong), 2);
+    }
+  }
+
+  void beam(const Element& e, const Beam& b) {
+    std::string who = fmt::format("element '{}'", e.name);
+    ex L = parse_param(b.length, who + " length");
+    ex EI = parse_param(b.EI, who + " EI");
+    Vec3 axis = axis_vector(b.axis);
+    // Geometric tip motion relative to the root's rigid extension by L along the axis.
+    Vec3 root_r = kin.position(b.root);
+    Vec3 extended{root_r[0] + L * axis[0], root_r[1] + L * axis[1], root_r[2] + L * axis[2]};
+    Vec3 root_u = kin.displacement_at(b.root.body, extended);
+    Vec3 tip_u = kin.displacement(b.tip);
+    Vec3 root_phi = kin.rotation(b.root.body), tip_phi = kin.rotation(b.tip.body);
+    Vec3 du, dphi;
+    for (int i = 0; i < 3; ++i) {
+      std::optional<ExprText> tu, tr;
+      if (b.tip_displacement) tu = (*b.tip_displacement)[i];
+      if (b.tip_rotation) tr = (*b.tip_rotation)[i];
+      du[i] = deflection(tu, tip_u[i] - root_u[i], fmt::format("{} tip displacement along {}", who, axis_letter(i)), e.loc);
+      dphi[i] = deflection(tr, tip_phi[i] - root_phi[i], fmt::format("{} tip rotation about {}", who, axis_letter(i)), e.loc);
+    }
+    ex axial = dot(du, axis).expand();
+    if (!axial.is_zero()) {
+      SourceLoc at = b.tip_displacement ? (*b.tip_displacement)[b.axis.index].loc : e.loc;
+      throw ModelError(at, fmt::format("{} is axially rigid, but its tip moves along the axis by '{}'", who, to_text(axial)));
+    }
+    // Bending in the two planes containing the axis (Appendix B, B12).
+    for (int j = 0; j < 3; ++j) {
+      if (j == b.axis.index) continue;
+      Vec3 d{0, 0, 0};
+      d[j] = 1;
+      ex w = du[j];
+      ex slope = dot(dphi, cross(axis, d));
+      out.V += 6 * EI / GiNaC::pow(L, 3) * GiNaC::pow(w, 2) - 6 * EI / GiNaC::pow(L, 2) * w * slope +
+               2 * EI / L * GiNaC::pow(slope, 2);
+    }
+    if (b.JG) {
+      ex JG = parse_param(*b.JG, who + " JG");
+      out.V += GiNaC::numeric(1, 2) * JG / L * GiNaC::pow(dot(dphi, axis), 2);
+    }
+  }
+
+  void torsion(const Element& e, const Torsion& t) {
+    std::string who = fmt::format("element '{}'", e.name);
+    ex twist = sym.parse(t.twist, scope_parameters | scope_coordinates, who + " twist");
+    require_linear_form(twist, sym.coordinates(), t.twist.loc, who + " twist");
+    ex k = t.stiffness ? parse_param(*t.stiffness, who + " stiffness")
+                       : parse_param(*t.JG, who + " JG") / parse_param(*t.length, who + " length");
+    out.V += GiNaC::numeric(1, 2) * k * GiNaC::pow(twist, 2);
+    if (t.damping) {
+      ex c = parse_param(*t.damping, who + " damping");
+      out.F += GiNaC::numeric(1, 2) * c * GiNaC::pow(sym.rate_of(twist), 2);
+    }
+  }
+
+  void loads() {
+    out.Q.assign(sym.n_coordinates(), 0);
+    for (const Load& l : sym.model().loads) {
+      std::string who = fmt::format("load '{}'", l.name);
+      Vec3 u = kin.displacement(l.point);
+      for (int i = 0; i < 3; ++i) {
+        std::string wf = fmt::format("{} force along {}", who, axis_letter(i));
+        ex f = sym.parse(l.force[i], scope_parameters | scope_load_inputs, wf);
+        if (!f.is_zero()) require_linear_form(f, sym.loads(), l.force[i].loc, wf);
+        std::optional<ExprText> tu;
+        if (l.displacement) tu = (*l.displacement)[i];
+        ex ui = deflection(tu, u[i], fmt::format("{} displacement along {}", who, axis_letter(i)), l.loc);
+        for (size_t r = 0; r < sym.n_coordinates(); ++r) out.Q[r] += f * linear_coefficient(ui, sym.x(r));
+      }
+    }
+  }
+};
+
+}  // namespace
+
+Energies lagrange_energies(const SymbolTable& symbols, const Kinematics& kin) {
+  EnergyBuilder b{symbols, kin};
+  b.kinetic();
+  for (const Element& e : symbols.model().elements) {
+    if (auto s = std::get_if<Spring>(&e.kind)) b.spring(e, *s);
+    else if (auto be = std::get_if<Beam>(&e.kind)) b.beam(e, *be);
+    else if (auto t = std::get_if<Torsion>(&e.kind)) b.torsion(e, *t);
+  }
+  b.loads();
+  b.out.T = b.out.T.expand();
+  b.out.V = b.out.V.expand();
+  b.out.F = b.out.F.expand();
+  for (auto& q : b.out.Q) q = q.expand();
+  return b.out;
+}
+
+LinearSystem lagrange_equations(const SymbolTable& s, const Energies& en) {
+  const size_t n = s.n_coordinates();
+  const size_t ny = s.road().size(), nf = s.loads().size();
+  LinearSystem sys;
+  sys.route = "Lagrange";
+  sys.coordinates = s.coordinate_names();
+  sys.road_inputs = s.road_names();
+  sys.load_inputs = s.load_names();
+  sys.M = GiNaC::matrix(n, n);
+  sys.C = GiNaC::matrix(n, n);
+  sys.K = GiNaC::matrix(n, n);
+  sys.B_road = GiNaC::matrix(n, ny);
+  sys.B_road_rate = GiNaC::matrix(n, ny);
+  sys.B_load = GiNaC::matrix(n, nf);
+  for (size_t r = 0; r < n; ++r) {
+    // d/dt of a function of q and q': chain rule through q' -> q'' and q -> q'.
+    ex p = en.T.diff(s.v(r));
+    ex dpdt = 0;
+    for (size_t j = 0; j < n; ++j) dpdt += p.diff(s.v(j)) * s.a(j) + p.diff(s.x(j)) * s.v(j);
+    ex eq = (dpdt - en.T.diff(s.x(r)) + en.F.diff(s.v(r)) + en.V.diff(s.x(r)) - en.Q[r]).expand();
+    ex rebuilt = 0;
+    for (size_t j = 0; j < n; ++j) {
+      sys.M(r, j) = eq.diff(s.a(j));
+      sys.C(r, j) = eq.diff(s.v(j));
+      sys.K(r, j) = eq.diff(s.x(j));
+      rebuilt += sys.M(r, j) * s.a(j) + sys.C(r, j) * s.v(j) + sys.K(r, j) * s.x(j);
+    }
+    for (size_t k = 0; k < ny; ++k) {
+      sys.B_road(r, k) = -eq.diff(s.road()[k]);
+      sys.B_road_rate(r, k) = -eq.diff(s.road_rates()[k]);
+      rebuilt -= sys.B_road(r, k) * s.road()[k] + sys.B_road_rate(r, k) * s.road_rates()[k];
+    }
+    for (size_t k = 0; k < nf; ++k) {
+      sys.B_load(r, k) = -eq.diff(s.loads()[k]);
+      rebuilt -= sys.B_load(r, k) * s.loads()[k];
+    }
+    // The energies were checked to be quadratic forms, so the equation is exactly linear.
+    if (!(eq - rebuilt).expand().is_zero())
+      internal_bug(fmt::format("Lagrange equation {} is not linear: {}", sys.coordinates[r], to_text((eq - rebuilt).expand())));
+  }
+  return sys;
+}
+
+LinearSystem derive_lagrange(const SymbolTable& symbols, const Kinematics& kin) {
+  return lagrange_equations(symbols, lagrange_energies(symbols, kin));
+}
+
+}  // namespace eomc

@@ -1,0 +1,33 @@
+// The Lagrange route: energies T, V, F and generalized forces Q, then Lagrange's equation.
+#pragma once
+
+#include <vector>
+
+#include <ginac/ginac.h>
+
+#include "kinematics.hpp"
+#include "linear_system.hpp"
+#include "symbols.hpp"
+
+namespace eomc {
+
+struct Energies {
+  GiNaC::ex T;               // kinetic energy, quadratic in the rates
+  GiNaC::ex V;               // potential energy of springs and sections, with road inputs
+  GiNaC::ex F;               // Rayleigh dissipation function
+  std::vector<GiNaC::ex> Q;  // generalized forces by virtual work of the loads
+};
+
+// Forms the energies from body motions and element deflections. Explicit deflections in the
+// model are used where given (else computed from the points). Throws ModelError when an
+// energy would not be a quadratic form, naming the element and its line.
+Energies lagrange_energies(const SymbolTable& symbols, const Kinematics& kin);
+
+// Applies Lagrange's equation for non-conservative systems (thesis eq 101),
+// d/dt(dT/dq') - dT/dq + dF/dq' + dV/dq = Q, and collects M, C, K and the input matrices.
+LinearSystem lagrange_equations(const SymbolTable& symbols, const Energies& energies);
+
+// Both steps.
+LinearSystem derive_lagrange(const SymbolTable& symbols, const Kinematics& kin);
+
+}  // namespace eomc

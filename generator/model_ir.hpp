@@ -1,0 +1,172 @@
+// The model IR: plain data loaded from a model file, with source locations; no GiNaC.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace eomc {
+
+struct SourceLoc {
+  std::string file;
+  int line = 0;
+  int column = 0;
+};
+
+// An expression exactly as the model file wrote it, with where it was written.
+// `column` points at the first character of the expression text itself.
+struct ExprText {
+  std::string text;
+  SourceLoc loc;
+};
+using Vec3Text = std::array<ExprText, 3>;
+
+struct Parameter {
+  std::string name;
+  std::string exact_value;  // shortest decimal text of the value, read as an exact rational
+  std::string unit, description, tex;
+  SourceLoc loc;
+};
+
+struct DerivedParameter {
+  std::string name;
+  ExprText expr;
+  std::string unit, description, tex;
+  SourceLoc loc;
+};
+
+struct Coordinate {
+  std::string name, description, unit, tex;
+  bool massless = false;  // condensed statically (shuttle, tram issues)
+  SourceLoc loc;
+};
+
+enum class InputKind {
+  road,  // a prescribed displacement (ground profile); its rate is an input too
+  load,  // a prescribed force or moment
+};
+
+struct Input {
+  std::string name, description, unit, tex;
+  InputKind kind = InputKind::road;
+  SourceLoc loc;
+};
+
+// A named point fixed on a body; position relative to the body's centre of gravity,
+// in the global axes at equilibrium.
+struct Point {
+  std::string name;
+  Vec3Text position;
+  SourceLoc loc;
+};
+
+struct Body {
+  std::string name, description;
+  ExprText mass;
+  Vec3Text inertia;                          // moments about axes through G parallel to X, Y, Z
+  std::optional<Vec3Text> inertia_products;  // [Ixy, Iyz, Izx] = [∫xy dm, ∫yz dm, ∫zx dm]
+  Vec3Text translation;                      // displacement of G, linear in the coordinates
+  Vec3Text rotation;                         // small rotations about X, Y, Z, linear in the coordinates
+  std::vector<Point> points;
+  SourceLoc loc;
+};
+
+// "body.point", or "ground".
+struct PointRef {
+  std::string body;   // "ground" for the fixed frame
+  std::string point;  // empty for ground
+  SourceLoc loc;
+  bool is_ground() const { return body == "ground"; }
+  std::string str() const { return is_ground() ? body : body + "." + point; }
+};
+
+// A global axis with a sign: +X = {0, +1}, -Y = {1, -1}.
+struct Axis {
+  int index = 0;  // 0 X, 1 Y, 2 Z
+  int sign = 1;
+  std::string str() const { return std::string(sign < 0 ? "-" : "+") + "XYZ"[index]; }
+};
+
+// Linear spring-damper along a global axis. Elongation = u(second end) - u(first end) along the
+// axis, minus the road input that moves a ground end.
+struct Spring {
+  std::array<PointRef, 2> ends;
+  Axis direction;
+  ExprText stiffness;
+  std::optional<ExprText> damping;
+  std::optional<std::string> input;  // road input moving the ground end
+  SourceLoc input_loc;
+  std::optional<ExprText> deflection;  // explicit elongation before the input (else from points)
+};
+
+// Massless cantilever section clamped to `root`'s body, carrying `tip`'s body at its free end.
+// Bending in the two planes that contain the axis (Appendix B energy), torsion about the axis,
+// axially rigid.
+struct Beam {
+  PointRef root, tip;
+  Axis axis;  // from root to tip
+  ExprText length, EI;
+  std::optional<ExprText> JG;
+  std::optional<Vec3Text> tip_displacement;  // tip relative to the root's rigid extension
+  std::optional<Vec3Text> tip_rotation;      // tip rotation relative to the root
+};
+
+// Torsion section (JG/L) or torsional spring (stiffness) on a relative rotation.
+struct Torsion {
+  std::optional<ExprText> stiffness;
+  std::optional<ExprText> JG, length;
+  std::optional<ExprText> damping;
+  ExprText twist;  // relative rotation, linear in the coordinates
+};
+
+struct Element {
+  std::string name;
+  std::variant<Spring, Beam, Torsion> kind;
+  SourceLoc loc;
+};
+
+enum class Dof { x, y, z, rx, ry, rz };
+
+// Two bodies joined at a point; the joint allows the listed relative motions and transmits a
+// reaction in every other direction (used by the Newton-Euler route).
+struct Connection {
+  std::string name;
+  std::array<PointRef, 2> points;  // the same material point, named on each body
+  std::vector<Dof> allows;
+  SourceLoc loc;
+};
+
+// A force applied at a point, components linear in the load inputs.
+struct Load {
+  std::string name;
+  PointRef point;
+  Vec3Text force;
+  std::optional<Vec3Text> displacement;  // explicit point displacement for the virtual work
+  SourceLoc loc;
+};
+
+struct Bond {
+  ExprText equation;  // linear relation among the coordinates (tram issue)
+  SourceLoc loc;
+};
+
+struct Model {
+  std::string file;
+  std::string name, title, units;
+  std::vector<Parameter> parameters;
+  std::vector<DerivedParameter> derived;
+  std::vector<Coordinate> coordinates;
+  std::vector<Input> inputs;
+  std::vector<Body> bodies;
+  std::vector<Element> elements;
+  std::vector<Connection> connections;
+  std::vector<Load> loads;
+  std::vector<Bond> bonds;
+
+  const Body* find_body(const std::string& n) const;
+  const Point* find_point(const PointRef& ref) const;
+};
+
+}  // namespace eomc

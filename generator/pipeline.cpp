@@ -1,0 +1,25 @@
+// The derivation pipeline; each stage uses only the ones before it.
+#include "pipeline.hpp"
+
+#include "load_model.hpp"
+#include "solve.hpp"
+
+namespace eomc {
+
+Derivation derive_model(Model model) {
+  Derivation d;
+  d.model = std::make_unique<Model>(std::move(model));
+  d.symbols = std::make_unique<SymbolTable>(*d.model);
+  d.kinematics = std::make_unique<Kinematics>(*d.symbols);
+  d.energies = lagrange_energies(*d.symbols, *d.kinematics);
+  d.lagrange = lagrange_equations(*d.symbols, d.energies);
+  return d;
+}
+
+Derivation derive_model_file(const std::string& path) { return derive_model(load_model(path)); }
+
+SolvedSystem Derivation::solved() const {
+  return solve_accelerations(lagrange, symbols->parameter_values(), SourceLoc{model->file, 0, 0});
+}
+
+}  // namespace eomc

@@ -1,0 +1,31 @@
+// The whole flow in one place: load -> symbols -> kinematics -> Lagrange route -> solve.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "kinematics.hpp"
+#include "lagrange_route.hpp"
+#include "linear_system.hpp"
+#include "model_ir.hpp"
+#include "symbols.hpp"
+
+namespace eomc {
+
+// Everything derived from one model file. Owns the model so that symbols can refer to it.
+struct Derivation {
+  std::unique_ptr<Model> model;
+  std::unique_ptr<SymbolTable> symbols;
+  std::unique_ptr<Kinematics> kinematics;
+  Energies energies;
+  LinearSystem lagrange;
+
+  // The system at the model's parameter values, solved for the accelerations.
+  SolvedSystem solved() const;
+};
+
+// Runs every stage that exists for a model file. Throws ModelError on a user's mistake.
+Derivation derive_model_file(const std::string& path);
+Derivation derive_model(Model model);
+
+}  // namespace eomc

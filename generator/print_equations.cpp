@@ -1,0 +1,199 @@
+// Renderings of the derived equations for people (listing, LaTeX, Markdown) and programs (JSON).
+#include "print_equations.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "solve.hpp"
+
+namespace eomc {
+
+namespace {
+
+std::string upper(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::string latex(const GiNaC::ex& e) {
+  std::ostringstream os;
+  os << GiNaC::latex << e;
+  return os.str();
+}
+
+std::string plain(const GiNaC::ex& e) {
+  std::ostringstream os;
+  os << GiNaC::dflt << e;
+  return os.str();
+}
+
+struct NamedMatrix {
+  const char* name;
+  const char* meaning;
+  const GiNaC::matrix* m;
+  const std::vector<std::string>* cols;
+  const char* col_suffix;  // "" or "'" for rates
+};
+
+std::vector<NamedMatrix> matrices_of(const LinearSystem& sys) {
+  return {{"M", "mass matrix (coefficients of q'')", &sys.M, &sys.coordinates, ""},
+          {"C", "damping matrix (coefficients of q')", &sys.C, &sys.coordinates, ""},
+          {"K", "stiffness matrix (coefficients of q)", &sys.K, &sys.coordinates, ""},
+          {"B_y", "road input matrix (coefficients of y on the right-hand side)", &sys.B_road, &sys.road_inputs, ""},
+          {"B_ydot", "road rate matrix (coefficients of y' on the right-hand side)", &sys.B_road_rate, &sys.road_inputs, "'"},
+          {"B_F", "load matrix (coefficients of F on the right-hand side)", &sys.B_load, &sys.load_inputs, ""}};
+}
+
+std::string tex_name(const std::string& name) {
+  std::string out;
+  for (char c : name) out += c == '_' ? std::string("\\_") : std::string(1, c);
+  return out;
+}
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) {
+      out += fmt::format("\\u{:04x}", static_cast<int>(c));
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string json_names(const std::vector<std::string>& v) {
+  std::string out = "[";
+  for (size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + json_string(v[i]);
+  return out + "]";
+}
+
+std::string json_matrix(const GiNaC::matrix& m, const std::string& indent) {
+  std::string out = "[";
+  for (unsigned i = 0; i < m.rows(); ++i) {
+    out += i ? ",\n" + indent + " [" : "[";
+    for (unsigned j = 0; j < m.cols(); ++j) out += fmt::format("{}{}", j ? ", " : "", to_double(m(i, j)));
+    out += "]";
+  }
+  return out + "]";
+}
+
+}  // namespace
+
+std::string listing_name_x(const std::string& c) { return upper(c); }
+std::string listing_name_v(const std::string& c) { return "V" + upper(c); }
+std::string listing_name_a(const std::string& c) { return "A" + upper(c); }
+std::string listing_name_input(const std::string& in) { return upper(in); }
+std::string listing_name_input_rate(const std::string& in) {
+  std::string u = upper(in);
+  size_t i = 0;
+  while (i < u.size() && std::isalpha(static_cast<unsigned char>(u[i]))) ++i;
+  return u.substr(0, i) + "D" + u.substr(i);
+}
+
+std::string appendix_c_listing(const SolvedSystem& s) {
+  const size_t n = s.n(), ny = s.road_inputs.size(), nf = s.load_inputs.size();
+  // Columns in the order of the thesis's Table II/IV: X, VX, loads, Y, YD.
+  std::vector<std::pair<size_t, std::string>> columns;
+  for (size_t j = 0; j < n; ++j) columns.emplace_back(s.col_x(j), listing_name_x(s.coordinates[j]));
+  for (size_t j = 0; j < n; ++j) columns.emplace_back(s.col_v(j), listing_name_v(s.coordinates[j]));
+  for (size_t k = 0; k < nf; ++k) columns.emplace_back(s.col_load(k), listing_name_input(s.load_inputs[k]));
+  for (size_t k = 0; k < ny; ++k) columns.emplace_back(s.col_y(k), listing_name_input(s.road_inputs[k]));
+  for (size_t k = 0; k < ny; ++k) columns.emplace_back(s.col_ydot(k), listing_name_input_rate(s.road_inputs[k]));
+
+  std::string out;
+  for (size_t i = 0; i < n; ++i) {
+    out += fmt::format("EQUATION {}\n", i + 1);
+    std::string line = fmt::format("1.0 {} =", listing_name_a(s.coordinates[i]));
+    int on_line = 0;
+    for (const auto& [col, name] : columns) {
+      double g = to_double(s.G(i, col));
+      if (std::fabs(g) <= 0.0001) continue;  // the thesis's print threshold (TRB card 583)
+      if (on_line == 3) {
+        out += line + "\n";
+        line = "         ";
+        on_line = 0;
+      }
+      line += fmt::format("{}+({:.4f}){}", on_line ? " " : "", g, name);
+      ++on_line;
+    }
+    out += line + "\n\n";
+  }
+  return out;
+}
+
+std::string latex_matrices(const Model& model, const LinearSystem& sys) {
+  std::string out = fmt::format("% Equations of motion of {} ({}), derived by eomc, {} route.\n", model.name, model.title, sys.route);
+  out += "% M q'' + C q' + K q = B_y y + B_ydot y' + B_F F; nonzero entries, row = equation of the coordinate.\n";
+  for (const auto& nm : matrices_of(sys)) {
+    out += fmt::format("\\paragraph{{${}$: {}}}\n", nm.name, nm.meaning);
+    bool any = false;
+    std::string body;
+    for (unsigned i = 0; i < nm.m->rows(); ++i)
+      for (unsigned j = 0; j < nm.m->cols(); ++j) {
+        const GiNaC::ex& e = (*nm.m)(i, j);
+        if (e.is_zero()) continue;
+        any = true;
+        body += fmt::format("{}_{{\\mathrm{{{}}},\\,\\mathrm{{{}{}}}}} &= {} \\\\\n", nm.name, tex_name(sys.coordinates[i]),
+                            tex_name((*nm.cols)[j]), nm.col_suffix, latex(e));
+      }
+    out += any ? "\\begin{align*}\n" + body + "\\end{align*}\n" : "All entries are zero.\n";
+  }
+  return out;
+}
+
+std::string markdown_matrices(const Model& model, const LinearSystem& sys) {
+  std::string out = fmt::format("# Equations of motion of {}\n\n", model.name);
+  if (!model.title.empty()) out += model.title + "\n\n";
+  out += fmt::format("Derived by eomc ({} route) from `{}`: M q'' + C q' + K q = B_y y + B_ydot y' + B_F F.\n", sys.route, model.file);
+  out += "Nonzero entries; the row is the equation of the coordinate.\n\n";
+  for (const auto& nm : matrices_of(sys)) {
+    out += fmt::format("## {}: {}\n\n", nm.name, nm.meaning);
+    std::string rows;
+    for (unsigned i = 0; i < nm.m->rows(); ++i)
+      for (unsigned j = 0; j < nm.m->cols(); ++j) {
+        const GiNaC::ex& e = (*nm.m)(i, j);
+        if (e.is_zero()) continue;
+        rows += fmt::format("| {} | {}{} | `{}` |\n", sys.coordinates[i], (*nm.cols)[j], nm.col_suffix, plain(e));
+      }
+    out += rows.empty() ? "All entries are zero.\n\n" : "| row | column | entry |\n|---|---|---|\n" + rows + "\n";
+  }
+  return out;
+}
+
+std::string json_matrices(const Model& model, const SolvedSystem& s) {
+  const size_t n = s.n(), ny = s.road_inputs.size(), nf = s.load_inputs.size();
+  std::vector<std::string> g_cols(2 * n + 2 * ny + nf);
+  for (size_t j = 0; j < n; ++j) {
+    g_cols[s.col_x(j)] = s.coordinates[j];
+    g_cols[s.col_v(j)] = s.coordinates[j] + "_dot";
+  }
+  for (size_t k = 0; k < ny; ++k) {
+    g_cols[s.col_y(k)] = s.road_inputs[k];
+    g_cols[s.col_ydot(k)] = s.road_inputs[k] + "_dot";
+  }
+  for (size_t k = 0; k < nf; ++k) g_cols[s.col_load(k)] = s.load_inputs[k];
+  std::vector<std::string> g_rows;
+  for (const auto& c : s.coordinates) g_rows.push_back(c + "_ddot");
+  std::string out = "{\n";
+  out += fmt::format("  \"model\": {},\n  \"file\": {},\n  \"units\": {},\n", json_string(model.name), json_string(model.file), json_string(model.units));
+  out += "  \"equation\": \"M q'' + C q' + K q = B_road y + B_road_rate y' + B_load F; q'' = G [q; q'; y; y'; F]\",\n";
+  out += fmt::format("  \"coordinates\": {},\n  \"road_inputs\": {},\n  \"load_inputs\": {},\n", json_names(s.coordinates), json_names(s.road_inputs), json_names(s.load_inputs));
+  auto block = [&](const char* name, const GiNaC::matrix& m, const std::vector<std::string>& rows, const std::vector<std::string>& cols, bool last) {
+    out += fmt::format("  {}: {{\n    \"rows\": {},\n    \"columns\": {},\n    \"values\": {}\n  }}{}\n", json_string(name), json_names(rows), json_names(cols), json_matrix(m, "              "), last ? "" : ",");
+  };
+  block("M", s.M, s.coordinates, s.coordinates, false);
+  block("C", s.C, s.coordinates, s.coordinates, false);
+  block("K", s.K, s.coordinates, s.coordinates, false);
+  block("B_road", s.B_road, s.coordinates, s.road_inputs, false);
+  block("B_road_rate", s.B_road_rate, s.coordinates, s.road_inputs, false);
+  block("B_load", s.B_load, s.coordinates, s.load_inputs, false);
+  block("G", s.G, g_rows, g_cols, true);
+  return out + "}\n";
+}
+
+}  // namespace eomc

@@ -1,0 +1,30 @@
+// Human and machine renderings of derived equations: Appendix C listing, LaTeX, Markdown, JSON.
+#pragma once
+
+#include <string>
+
+#include "linear_system.hpp"
+#include "model_ir.hpp"
+
+namespace eomc {
+
+// Column labels of the listing, as the thesis's TRB printed them: X1, VX1, AX1, FDB1, Y11, YD11.
+std::string listing_name_x(const std::string& coordinate);
+std::string listing_name_v(const std::string& coordinate);
+std::string listing_name_a(const std::string& coordinate);
+std::string listing_name_input(const std::string& input);
+std::string listing_name_input_rate(const std::string& input);
+
+// The equations solved for the accelerations in the layout of the tractor thesis's Appendix C:
+// "EQUATION i", then "1.0 AXi =+(coef)X.. +(coef)VX.. +(coef)FDB.. +(coef)Y.. +(coef)YD..",
+// three terms a line, coefficients with four decimals, terms with |coef| <= 0.0001 omitted.
+std::string appendix_c_listing(const SolvedSystem& s);
+
+// Symbolic M, C, K and input matrices (nonzero entries), as a LaTeX document body or Markdown.
+std::string latex_matrices(const Model& model, const LinearSystem& sys);
+std::string markdown_matrices(const Model& model, const LinearSystem& sys);
+
+// Numeric M, C, K, input matrices and G with names of every row and column.
+std::string json_matrices(const Model& model, const SolvedSystem& s);
+
+}  // namespace eomc

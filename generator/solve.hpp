@@ -1,0 +1,19 @@
+// Numeric evaluation of a derived system and its exact solution for the accelerations.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include "linear_system.hpp"
+#include "model_ir.hpp"
+
+namespace eomc {
+
+// Substitutes exact parameter values and solves M q'' = [-K, -C, B_y, B_ydot, B_F] [...]
+// in exact rational arithmetic. A singular M is a model error (reported at `model_loc`,
+// naming the coordinates that carry no inertia).
+SolvedSystem solve_accelerations(const LinearSystem& sys, const GiNaC::exmap& values, const SourceLoc& model_loc);
+
+// An exact numeric GiNaC value as a double.
+double to_double(const GiNaC::ex& e);
+
+}  // namespace eomc

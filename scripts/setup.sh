@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Installs eomc's build dependencies from Debian's archive when they are missing.
+set -euo pipefail
+packages=(build-essential cmake pkg-config ccache
+          libginac-dev libcln-dev libeigen3-dev libfmt-dev
+          libtomlplusplus-dev libcli11-dev
+          libgtest-dev libgmock-dev libbenchmark-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}"
+  SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; fi
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${missing[@]}"
+else
+  echo "setup: all dependencies present"
+fi

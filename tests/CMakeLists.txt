@@ -1,0 +1,13 @@
+# eomc tests: GoogleTest suites run by CTest.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(eomc_tests
+  test_loader_errors.cpp
+  test_small_models.cpp
+  test_tractor.cpp)
+target_link_libraries(eomc_tests PRIVATE eomc_generator eomc_runtime GTest::gtest_main)
+target_compile_definitions(eomc_tests PRIVATE
+  EOMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  EOMC_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(eomc_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)

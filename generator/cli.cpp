@@ -39,10 +39,10 @@ void write_atomically(const std::string& path, const std::string& text) {
 
 std::string render_print(const std::string& model_path, const std::string& format) {
   Derivation d = derive_model_file(model_path);
-  if (format == "appendix-c") return appendix_c_listing(d.solved());
+  if (format == "appendix-c") return appendix_c_listing(d.solved);
   if (format == "latex") return latex_matrices(*d.model, d.lagrange);
   if (format == "markdown") return markdown_matrices(*d.model, d.lagrange);
-  if (format == "json") return json_matrices(*d.model, d.solved());
+  if (format == "json") return json_matrices(*d.model, d.solved);
   internal_bug("unhandled format " + format);
 }
 

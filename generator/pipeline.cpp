@@ -13,13 +13,12 @@ Derivation derive_model(Model model) {
   d.kinematics = std::make_unique<Kinematics>(*d.symbols);
   d.energies = lagrange_energies(*d.symbols, *d.kinematics);
   d.lagrange = lagrange_equations(*d.symbols, d.energies);
+  std::vector<SourceLoc> locs;
+  for (const auto& c : d.model->coordinates) locs.push_back(c.loc);
+  d.solved = solve_accelerations(d.lagrange, d.symbols->parameter_values(), SourceLoc{d.model->file, 0, 0}, locs);
   return d;
 }
 
 Derivation derive_model_file(const std::string& path) { return derive_model(load_model(path)); }
-
-SolvedSystem Derivation::solved() const {
-  return solve_accelerations(lagrange, symbols->parameter_values(), SourceLoc{model->file, 0, 0});
-}
 
 }  // namespace eomc

@@ -19,9 +19,9 @@ struct Derivation {
   std::unique_ptr<Kinematics> kinematics;
   Energies energies;
   LinearSystem lagrange;
-
-  // The system at the model's parameter values, solved for the accelerations.
-  SolvedSystem solved() const;
+  // The system at the model's parameter values, solved for the accelerations. Solving is
+  // part of deriving: a model whose mass matrix is singular is rejected by every command.
+  SolvedSystem solved;
 };
 
 // Runs every stage that exists for a model file. Throws ModelError on a user's mistake.

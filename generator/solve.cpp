@@ -30,7 +30,8 @@ GiNaC::matrix numeric_matrix(const GiNaC::matrix& m, const GiNaC::exmap& values)
 
 }  // namespace
 
-SolvedSystem solve_accelerations(const LinearSystem& sys, const GiNaC::exmap& values, const SourceLoc& model_loc) {
+SolvedSystem solve_accelerations(const LinearSystem& sys, const GiNaC::exmap& values, const SourceLoc& model_loc,
+                                 const std::vector<SourceLoc>& coordinate_locs) {
   SolvedSystem s;
   s.coordinates = sys.coordinates;
   s.road_inputs = sys.road_inputs;
@@ -44,15 +45,19 @@ SolvedSystem solve_accelerations(const LinearSystem& sys, const GiNaC::exmap& va
   const unsigned n = s.M.rows(), ny = s.B_road.cols(), nf = s.B_load.cols();
 
   std::vector<std::string> massless;
+  SourceLoc at = model_loc;
   for (unsigned i = 0; i < n; ++i) {
     bool zero_row = true;
     for (unsigned j = 0; j < n; ++j) zero_row = zero_row && s.M(i, j).is_zero();
-    if (zero_row) massless.push_back(s.coordinates[i]);
+    if (zero_row) {
+      if (massless.empty() && i < coordinate_locs.size()) at = coordinate_locs[i];
+      massless.push_back(s.coordinates[i]);
+    }
   }
   if (!massless.empty()) {
     std::string names;
     for (const auto& c : massless) names += (names.empty() ? "" : ", ") + c;
-    throw ModelError(model_loc, fmt::format("the mass matrix is singular: coordinate(s) {} carry no mass or inertia", names));
+    throw ModelError(at, fmt::format("the mass matrix is singular: coordinate(s) {} carry no mass or inertia (no body's motion contains them)", names));
   }
   GiNaC::matrix rhs(n, 2 * n + 2 * ny + nf);
   for (unsigned i = 0; i < n; ++i) {

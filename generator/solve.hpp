@@ -9,9 +9,11 @@
 namespace eomc {
 
 // Substitutes exact parameter values and solves M q'' = [-K, -C, B_y, B_ydot, B_F] [...]
-// in exact rational arithmetic. A singular M is a model error (reported at `model_loc`,
-// naming the coordinates that carry no inertia).
-SolvedSystem solve_accelerations(const LinearSystem& sys, const GiNaC::exmap& values, const SourceLoc& model_loc);
+// in exact rational arithmetic. A singular M is a model error naming the coordinates that
+// carry no inertia.
+// `coordinate_locs` (model order) place the diagnostic at the first coordinate without inertia.
+SolvedSystem solve_accelerations(const LinearSystem& sys, const GiNaC::exmap& values, const SourceLoc& model_loc,
+                                 const std::vector<SourceLoc>& coordinate_locs = {});
 
 // An exact numeric GiNaC value as a double.
 double to_double(const GiNaC::ex& e);

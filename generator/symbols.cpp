@@ -1,6 +1,7 @@
 // Symbol creation in model order and validated parsing of model expressions.
 #include "symbols.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <set>
 #include <sstream>
@@ -164,10 +165,14 @@ GiNaC::ex SymbolTable::parse(const ExprText& e, unsigned scope, const std::strin
     return l;
   };
   GiNaC::symtab symtab;
-  // Scan identifiers first: the parser's own errors do not say which name is wrong.
+  // GiNaC's parser reads "1.83" as a float; eomc is exact, so numbers are rewritten as
+  // rationals ("(183/100)") while the identifiers are checked. The parser's own errors do
+  // not say which name is wrong, hence the scan.
+  std::string exact;
   for (size_t i = 0; i < s.size();) {
     char c = s[i];
     if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') {
+      size_t start = i;
       while (i < s.size() && (std::isdigit(static_cast<unsigned char>(s[i])) || s[i] == '.')) ++i;
       if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
         size_t j = i + 1;
@@ -177,13 +182,22 @@ GiNaC::ex SymbolTable::parse(const ExprText& e, unsigned scope, const std::strin
           while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
         }
       }
+      std::string literal = s.substr(start, i - start);
+      if (std::count(literal.begin(), literal.end(), '.') > 1 || literal == ".")
+        throw ModelError(at(start), fmt::format("malformed number '{}' in {}", literal, what));
+      std::ostringstream num;
+      num << "(" << exact_rational(literal) << ")";
+      exact += num.str();
       continue;
     }
     if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
       size_t start = i;
       while (i < s.size() && (std::isalnum(static_cast<unsigned char>(s[i])) || s[i] == '_')) ++i;
       std::string name = s.substr(start, i - start);
-      if (known_functions().count(name) || name == "Pi") continue;
+      if (known_functions().count(name) || name == "Pi") {
+        exact += name;
+        continue;
+      }
       auto it = table_.find(name);
       if (it == table_.end()) {
         bool is_rate = name.ends_with("_dot") && table_.count(name.substr(0, name.size() - 4));
@@ -197,15 +211,17 @@ GiNaC::ex SymbolTable::parse(const ExprText& e, unsigned scope, const std::strin
       if (!(scope & entry.kind))
         throw ModelError(at(start), fmt::format("'{}' is {}; {} may only use {}", name, scope_word(entry.kind), what, allowed_words(scope)));
       symtab[name] = entry.sym;
+      exact += name;
       continue;
     }
     if (std::string("+-*/^()., \t").find(c) == std::string::npos)
       throw ModelError(at(i), fmt::format("unexpected character '{}' in {}", c, what));
+    exact += c;
     ++i;
   }
   GiNaC::parser reader(symtab, true);
   try {
-    return reader(s);
+    return reader(exact);
   } catch (const std::exception& ex) {
     throw ModelError(e.loc, fmt::format("cannot parse {} '{}': {}", what, s, ex.what()));
   }

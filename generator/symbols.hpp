@@ -52,6 +52,9 @@ class SymbolTable {
   const std::vector<std::string>& load_names() const { return f_names_; }
   std::vector<std::string> coordinate_names() const;
 
+  // Any symbol of the model by name (throws std::out_of_range if absent).
+  const GiNaC::symbol& named(const std::string& name) const { return table_.at(name).sym; }
+
   // Symbol of a road input by name (throws std::out_of_range if absent).
   const GiNaC::symbol& road_input(const std::string& name) const;
 

@@ -1,1 +1,206 @@
-// placeholder until written
+// The tractor thesis model: symmetry and definiteness of the derived matrices, and the
+// reproduction of Appendix C (the 29 equations solved for the accelerations).
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "pipeline.hpp"
+#include "print_equations.hpp"
+#include "solve.hpp"
+#include "test_helpers.hpp"
+
+namespace {
+
+using namespace eomc::testing;
+
+const eomc::Derivation& tractor() {
+  static const eomc::Derivation d = eomc::derive_model_file(source_path("models/tractor.toml"));
+  return d;
+}
+
+TEST(Tractor, HasTwentyNineCoordinatesAndThesisInputs) {
+  const auto& d = tractor();
+  EXPECT_EQ(d.lagrange.coordinates.size(), 29u);
+  EXPECT_EQ(d.lagrange.road_inputs.size(), 18u);
+  EXPECT_EQ(d.lagrange.load_inputs.size(), 3u);
+  EXPECT_EQ(d.model->bodies.size(), 8u);
+}
+
+TEST(Tractor, MatricesAreSymmetricExactly) {
+  const auto& sys = tractor().lagrange;
+  for (const auto* m : {&sys.M, &sys.C, &sys.K})
+    for (unsigned i = 0; i < m->rows(); ++i)
+      for (unsigned j = 0; j < i; ++j)
+        EXPECT_TRUE(((*m)(i, j) - (*m)(j, i)).expand().is_zero()) << sys.coordinates[i] << "," << sys.coordinates[j];
+}
+
+Eigen::MatrixXd to_eigen(const GiNaC::matrix& m) {
+  Eigen::MatrixXd out(m.rows(), m.cols());
+  for (unsigned i = 0; i < m.rows(); ++i)
+    for (unsigned j = 0; j < m.cols(); ++j) out(i, j) = eomc::to_double(m(i, j));
+  return out;
+}
+
+TEST(Tractor, MassMatrixIsPositiveDefiniteAtTableV) {
+  Eigen::MatrixXd M = to_eigen(tractor().solved.M);
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(M);
+  ASSERT_EQ(es.info(), Eigen::Success);
+  EXPECT_GT(es.eigenvalues().minCoeff(), 0.0);
+  // Smallest inertia in Table V is J1X = J2X = 0.57 lb ft s^2, and the wheels' spins x8, x9
+  // carry only J1Y = J2Y = 1.14: the spectrum stays well away from zero.
+  EXPECT_GT(es.eigenvalues().minCoeff(), 0.1);
+}
+
+TEST(Tractor, StiffnessAndDampingArePositiveSemidefinite) {
+  for (const auto* gm : {&tractor().solved.K, &tractor().solved.C}) {
+    Eigen::MatrixXd K = to_eigen(*gm);
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(K);
+    ASSERT_EQ(es.info(), Eigen::Success);
+    EXPECT_GT(es.eigenvalues().minCoeff(), -1e-9 * es.eigenvalues().maxCoeff());
+  }
+}
+
+// --- Appendix C ------------------------------------------------------------------------------
+
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') cur += '"', ++i;
+      else if (c == '"') quoted = false;
+      else cur += c;
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+
+// Rows of a CSV file with '#' comments and a header line, as maps from column name.
+std::vector<std::map<std::string, std::string>> read_csv(const std::string& path) {
+  std::ifstream f(path);
+  EXPECT_TRUE(f.good()) << path;
+  std::vector<std::map<std::string, std::string>> rows;
+  std::vector<std::string> header;
+  std::string line;
+  while (std::getline(f, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    auto fields = split_csv(line);
+    if (header.empty()) {
+      header = fields;
+      continue;
+    }
+    std::map<std::string, std::string> row;
+    for (size_t i = 0; i < header.size() && i < fields.size(); ++i) row[header[i]] = fields[i];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// Column index of G for a listing name (X5, VX5, FDB1, Y11, YD11).
+std::map<std::string, size_t> listing_columns(const eomc::SolvedSystem& s) {
+  std::map<std::string, size_t> cols;
+  for (size_t j = 0; j < s.n(); ++j) {
+    cols[eomc::listing_name_x(s.coordinates[j])] = s.col_x(j);
+    cols[eomc::listing_name_v(s.coordinates[j])] = s.col_v(j);
+  }
+  for (size_t k = 0; k < s.road_inputs.size(); ++k) {
+    cols[eomc::listing_name_input(s.road_inputs[k])] = s.col_y(k);
+    cols[eomc::listing_name_input_rate(s.road_inputs[k])] = s.col_ydot(k);
+  }
+  for (size_t k = 0; k < s.load_inputs.size(); ++k) cols[eomc::listing_name_input(s.load_inputs[k])] = s.col_load(k);
+  return cols;
+}
+
+// A printed term agrees with eomc when it matches to the printed precision (half a unit in
+// the fourth decimal) allowing for the thesis's single-precision arithmetic: REAL*4 carries
+// 24 bits (6e-8 relative), and the Gauss-Jordan reduction of TRB accumulates a few units of
+// that per pivot; 2e-6 relative covers it for every term not listed as an exception.
+constexpr double kPrintedHalfUnit = 0.5e-4;
+constexpr double kSinglePrecisionRel = 2e-6;
+bool agrees(double eomc, double printed) {
+  return std::fabs(eomc - printed) <= kPrintedHalfUnit + kSinglePrecisionRel * std::fabs(printed);
+}
+
+struct Exception {
+  double printed = 0, eomc = 0;
+  std::string kind, reason;
+};
+
+TEST(TractorAppendixC, EveryLegibleTermAgreesOrIsAnExplainedException) {
+  const auto& s = tractor().solved;
+  auto cols = listing_columns(s);
+  auto terms = read_csv(data_path("tractor_appendix_c.csv"));
+  ASSERT_EQ(terms.size(), 434u) << "the transcription has 434 printed terms";
+  std::map<std::pair<int, std::string>, Exception> exceptions;
+  for (auto& r : read_csv(data_path("tractor_appendix_c_exceptions.csv"))) {
+    Exception e{r["printed"] == "" ? 0.0 : std::stod(r["printed"]), std::stod(r["eomc"]), r["kind"], r["reason"]};
+    EXPECT_FALSE(e.reason.empty()) << "every exception needs a reason: " << r["equation"] << " " << r["term"];
+    exceptions[{std::stoi(r["equation"]), r["term"]}] = e;
+  }
+  std::set<std::pair<int, std::string>> printed_terms, used_exceptions;
+  int agreed = 0;
+  for (auto& r : terms) {
+    int eq = std::stoi(r["equation"]);
+    const std::string& term = r["term"];
+    ASSERT_TRUE(cols.count(term)) << "unknown column " << term;
+    printed_terms.insert({eq, term});
+    double printed = std::stod(r["value"]);
+    double g = eomc::to_double(s.G(eq - 1, cols[term]));
+    auto ex = exceptions.find({eq, term});
+    if (ex == exceptions.end()) {
+      EXPECT_TRUE(agrees(g, printed)) << "EQUATION " << eq << " " << term << ": thesis " << r["value"] << ", eomc "
+                                      << fmt::format("{:.6f}", g) << " (unlisted difference)";
+      agreed += agrees(g, printed);
+      continue;
+    }
+    used_exceptions.insert(ex->first);
+    // An exception records eomc's value so the list stays in step with the derivation.
+    EXPECT_NEAR(g, ex->second.eomc, 1e-4 + 1e-7 * std::fabs(g)) << "EQUATION " << eq << " " << term << " exception is stale";
+    EXPECT_DOUBLE_EQ(printed, ex->second.printed) << "EQUATION " << eq << " " << term;
+    EXPECT_FALSE(agrees(g, printed)) << "EQUATION " << eq << " " << term << " is listed as an exception but agrees";
+    if (ex->second.kind == "single-precision") {
+      double rel = std::fabs(g - printed) / std::fabs(printed);
+      EXPECT_LE(rel, 1e-3) << "EQUATION " << eq << " " << term << ": a single-precision difference above 1e-3 needs a reason";
+    }
+  }
+  // Terms eomc finds above the print threshold that the transcription lacks must be listed.
+  for (size_t i = 0; i < s.n(); ++i)
+    for (const auto& [name, col] : cols) {
+      double g = eomc::to_double(s.G(i, col));
+      if (std::fabs(g) <= 0.0001) continue;
+      std::pair<int, std::string> key{static_cast<int>(i) + 1, name};
+      if (printed_terms.count(key)) continue;
+      auto ex = exceptions.find(key);
+      EXPECT_TRUE(ex != exceptions.end() && ex->second.kind == "not-printed")
+          << "EQUATION " << key.first << " " << name << " = " << fmt::format("{:.4f}", g)
+          << " is not in the transcription and not listed as not printed";
+      if (ex != exceptions.end()) used_exceptions.insert(key);
+    }
+  for (const auto& [key, e] : exceptions)
+    EXPECT_TRUE(used_exceptions.count(key)) << "exception for EQUATION " << key.first << " " << key.second << " matches no term";
+  EXPECT_GT(agreed, 350) << "most of Appendix C must agree to the printed precision";
+}
+
+TEST(TractorAppendixC, ListingHasThesisLayout) {
+  std::string listing = eomc::appendix_c_listing(tractor().solved);
+  // First line of EQUATION 10 as the thesis prints it: KA1/M3 on x3 (12 EI / L53^3 / M3).
+  EXPECT_NE(listing.find("EQUATION 10\n1.0 AX10 =+(176081.1"), std::string::npos) << listing.substr(0, 400);
+  EXPECT_EQ(listing.substr(0, 29), "EQUATION 1\n1.0 AX1 =+(-29185.");
+}
+
+}  // namespace

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <fmt/format.h>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -126,12 +127,12 @@ std::map<std::string, size_t> listing_columns(const eomc::SolvedSystem& s) {
   return cols;
 }
 
-// A printed term agrees with eomc when it matches to the printed precision (half a unit in
-// the fourth decimal) allowing for the thesis's single-precision arithmetic: REAL*4 carries
-// 24 bits (6e-8 relative), and the Gauss-Jordan reduction of TRB accumulates a few units of
-// that per pivot; 2e-6 relative covers it for every term not listed as an exception.
+// A printed term agrees with eomc when it matches to the printed precision: half a unit in the
+// fourth decimal, plus the thesis's single-precision noise. REAL*4 carries 6 to 7 digits, and
+// the thesis prints one exact value two ways at the 1e-6 level (eq 12: 450768.2500 and
+// 450767.8125 for KA2*(D32+L37)-KA6 = KA2*D73+KA6 over M7), so 5e-6 relative.
 constexpr double kPrintedHalfUnit = 0.5e-4;
-constexpr double kSinglePrecisionRel = 2e-6;
+constexpr double kSinglePrecisionRel = 5e-6;
 bool agrees(double eomc, double printed) {
   return std::fabs(eomc - printed) <= kPrintedHalfUnit + kSinglePrecisionRel * std::fabs(printed);
 }
@@ -198,8 +199,10 @@ TEST(TractorAppendixC, EveryLegibleTermAgreesOrIsAnExplainedException) {
 
 TEST(TractorAppendixC, ListingHasThesisLayout) {
   std::string listing = eomc::appendix_c_listing(tractor().solved);
-  // First line of EQUATION 10 as the thesis prints it: KA1/M3 on x3 (12 EI / L53^3 / M3).
-  EXPECT_NE(listing.find("EQUATION 10\n1.0 AX10 =+(176081.1"), std::string::npos) << listing.substr(0, 400);
+  // EQUATION 10 starts with KA1/M3 on x3: 12 EI / L53^3 / M3 = 12*1.33e6/8/11.33 = 176081.20035
+  // (the thesis prints 176081.1250 in single precision).
+  EXPECT_NE(listing.find("EQUATION 10\n1.0 AX10 =+(176081.2004)X3 +(-674390.9974)X4"), std::string::npos)
+      << listing.substr(0, 400);
   EXPECT_EQ(listing.substr(0, 29), "EQUATION 1\n1.0 AX1 =+(-29185.");
 }
 

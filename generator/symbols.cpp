@@ -47,10 +47,14 @@ GiNaC::numeric exact_rational(const std::string& decimal) {
 std::string default_tex(const std::string& name) {
   size_t i = 0;
   while (i < name.size() && std::isalpha(static_cast<unsigned char>(name[i]))) ++i;
-  if (i == name.size() || i == 0) return name;
+  std::string head = name.substr(0, i);
+  if (head.size() > 1) head = "\\mathit{" + head + "}";  // "KA" is one name, not K times A
+  if (i == name.size()) return head;
   std::string rest = name.substr(i);
   if (rest[0] == '_') rest = rest.substr(1);
-  return name.substr(0, i) + "_{" + rest + "}";
+  std::string sub;
+  for (char c : rest) sub += c == '_' ? std::string("\\_") : std::string(1, c);
+  return head + "_{" + sub + "}";
 }
 
 SymbolTable::SymbolTable(const Model& model) : model_(model) {

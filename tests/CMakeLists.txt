@@ -1,12 +1,14 @@
 # eomc tests: GoogleTest suites run by CTest.
 find_package(GTest REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 include(GoogleTest)
 
 add_executable(eomc_tests
   test_loader_errors.cpp
   test_small_models.cpp
-  test_tractor.cpp)
-target_link_libraries(eomc_tests PRIVATE eomc_generator eomc_runtime GTest::gtest_main)
+  test_tractor.cpp
+  test_printers.cpp)
+target_link_libraries(eomc_tests PRIVATE eomc_generator eomc_runtime GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(eomc_tests PRIVATE
   EOMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   EOMC_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

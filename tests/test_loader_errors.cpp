@@ -32,6 +32,8 @@ std::pair<int, int> locate(const std::string& text, const std::string& what) {
   return {line, col};
 }
 
+void PrintTo(const BadInput& b, std::ostream* os) { *os << b.name; }
+
 class BadInputTest : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(BadInputTest, OneLineDiagnosticNonZeroExitNoOutput) {

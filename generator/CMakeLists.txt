@@ -6,6 +6,9 @@ add_library(eomc_generator STATIC
   linear_form.cpp
   kinematics.cpp
   lagrange_route.cpp
+  newton_euler_route.cpp
+  route_check.cpp
+  gauss_jordan.cpp
   solve.cpp
   print_equations.cpp
   pipeline.cpp

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <sstream>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -12,6 +14,7 @@
 #include "model_error.hpp"
 #include "pipeline.hpp"
 #include "print_equations.hpp"
+#include "symbols.hpp"
 
 namespace eomc {
 
@@ -37,13 +40,70 @@ void write_atomically(const std::string& path, const std::string& text) {
   }
 }
 
-std::string render_print(const std::string& model_path, const std::string& format) {
-  Derivation d = derive_model_file(model_path);
-  if (format == "appendix-c") return appendix_c_listing(d.solved);
-  if (format == "latex") return latex_matrices(*d.model, d.lagrange);
-  if (format == "markdown") return markdown_matrices(*d.model, d.lagrange);
-  if (format == "json") return json_matrices(*d.model, d.solved);
-  internal_bug("unhandled format " + format);
+// Parses "NAME=VALUE" parameter overrides; VALUE is an exact decimal.
+std::map<std::string, GiNaC::numeric> parse_overrides(const std::vector<std::string>& sets) {
+  std::map<std::string, GiNaC::numeric> out;
+  for (const auto& s : sets) {
+    auto eq = s.find('=');
+    std::string name = s.substr(0, eq), value = eq == std::string::npos ? "" : s.substr(eq + 1);
+    bool ok = eq != std::string::npos && !name.empty() && !value.empty() &&
+              value.find_first_not_of("0123456789.eE+-") == std::string::npos;
+    if (ok) {
+      try {
+        out[name] = exact_rational(value);
+      } catch (...) {
+        ok = false;
+      }
+    }
+    if (!ok) throw ModelError({"--set", 0, 0}, fmt::format("expected NAME=NUMBER, got '{}'", s), exit_usage);
+  }
+  return out;
+}
+
+struct Options {
+  std::string model_path, format = "appendix-c", output;
+  std::vector<std::string> sets;
+  bool skip_check = false, forces = false;
+  int points = 3;
+};
+
+// Runs the two-route check; a disagreement stops the command unless skipped (loudly).
+void require_identical_routes(const Derivation& d, const Options& o, std::ostream& err) {
+  if (o.skip_check) {
+    err << "eomc: warning: --skip-check: the Lagrange and Newton-Euler routes were not compared; "
+           "these equations are unverified\n";
+    return;
+  }
+  CheckReport r = check(d, o.points);
+  if (!r.identical())
+    throw ModelError({d.model->file, 0, 0}, "the two routes disagree; run 'eomc check " + d.model->file + "' for the report",
+                     exit_check_failed);
+}
+
+std::string render_print(const Options& o, std::ostream& err) {
+  Derivation d = derive_model_file(o.model_path, parse_overrides(o.sets));
+  require_identical_routes(d, o, err);
+  if (o.forces) {
+    SolvedInteractions z = solve_interactions(*d.symbols, d.newton.interactions, d.symbols->parameter_values());
+    GiNaC::matrix rows(z.n_interactions, z.Z.cols());
+    for (unsigned i = 0; i < z.n_interactions; ++i)
+      for (unsigned j = 0; j < z.Z.cols(); ++j) rows(i, j) = z.Z(i, j);
+    std::vector<std::string> names(z.unknowns.begin(), z.unknowns.begin() + static_cast<long>(z.n_interactions));
+    return interaction_listing(d.solved, names, rows);
+  }
+  if (o.format == "appendix-c") return appendix_c_listing(d.solved);
+  if (o.format == "latex") return latex_matrices(*d.model, d.lagrange);
+  if (o.format == "markdown") return markdown_matrices(*d.model, d.lagrange);
+  if (o.format == "json") return json_matrices(*d.model, d.solved);
+  internal_bug("unhandled format " + o.format);
+}
+
+// The check report goes to `out`; the exit code says whether the routes agree.
+int run_check(const Options& o, std::ostream& out) {
+  Derivation d = derive_model_file(o.model_path, parse_overrides(o.sets));
+  CheckReport r = check(d, o.points);
+  out << format_check_report(*d.model, r) << std::flush;
+  return r.identical() ? exit_ok : exit_check_failed;
 }
 
 }  // namespace
@@ -51,28 +111,36 @@ std::string render_print(const std::string& model_path, const std::string& forma
 int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
   CLI::App app{"eomc: equations-of-motion compiler for linear lumped-mass vibration models"};
   app.require_subcommand(1);
-  std::string model_path, format = "appendix-c", output;
+  Options o;
   CLI::App* print = app.add_subcommand("print", "derive a model's equations of motion and print them");
-  print->add_option("model", model_path, "model file (TOML)")->required();
-  print->add_option("-f,--format", format, "appendix-c (default), latex, markdown or json")
+  print->add_option("model", o.model_path, "model file (TOML)")->required();
+  print->add_option("-f,--format", o.format, "appendix-c (default), latex, markdown or json")
       ->check(CLI::IsMember({"appendix-c", "latex", "markdown", "json"}));
-  print->add_option("-o,--output", output, "write to this file instead of standard output");
+  print->add_flag("--forces", o.forces, "list the interaction forces and moments of the Newton-Euler route instead");
+  print->add_option("-o,--output", o.output, "write to this file instead of standard output");
+  print->add_option("--set", o.sets, "override a parameter: NAME=VALUE (repeatable)");
+  print->add_flag("--skip-check", o.skip_check, "do not compare the two routes first (the output is then unverified)");
+  CLI::App* check_cmd = app.add_subcommand("check", "prove that the Lagrange and Newton-Euler routes give the same equations");
+  check_cmd->add_option("model", o.model_path, "model file (TOML)")->required();
+  check_cmd->add_option("--set", o.sets, "override a parameter: NAME=VALUE (repeatable)");
+  check_cmd->add_option("--points", o.points, "random rational parameter points for comparing G (default 3)")
+      ->check(CLI::Range(1, 100));
 
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    std::ostringstream o, er;
-    int code = app.exit(e, o, er);
-    out << o.str();
+    std::ostringstream o2, er;
+    int code = app.exit(e, o2, er);
+    out << o2.str();
     err << er.str();
     return code == 0 ? exit_ok : exit_usage;
   }
 
   try {
-    std::string text;
-    if (print->parsed()) text = render_print(model_path, format);
-    if (output.empty()) out << text << std::flush;
-    else write_atomically(output, text);
+    if (check_cmd->parsed()) return run_check(o, out);
+    std::string text = render_print(o, err);
+    if (o.output.empty()) out << text << std::flush;
+    else write_atomically(o.output, text);
     return exit_ok;
   } catch (const ModelError& e) {
     err << e.diagnostic() << "\n";

@@ -25,7 +25,12 @@ const char* axis_letter(int i) { return i == 0 ? "X" : i == 1 ? "Y" : "Z"; }
 struct EnergyBuilder {
   const SymbolTable& sym;
   const Kinematics& kin;
-  Energies out{0, 0, 0, {}};
+  Energies out{0, 0, 0, {}, {}};
+
+  EnergyPart& begin(const char* kind, const std::string& name, const SourceLoc& loc) {
+    out.parts.push_back(EnergyPart{kind, name, loc, 0, 0, 0, std::vector<ex>(sym.n_coordinates(), ex(0))});
+    return out.parts.back();
+  }
 
   ex parse_param(const ExprText& e, const std::string& what) const {
     return sym.parse(e, scope_parameters, what);
@@ -45,17 +50,19 @@ struct EnergyBuilder {
 
   void kinetic() {
     for (const Body& b : sym.model().bodies) {
+      EnergyPart& part = begin("body", b.name, b.loc);
       const auto& bm = kin.body(b.name);
       ex vel2 = 0;
       for (int i = 0; i < 3; ++i) vel2 += GiNaC::pow(sym.rate_of(bm.translation[i]), 2);
       GiNaC::matrix w(3, 1);
       for (int i = 0; i < 3; ++i) w(i, 0) = sym.rate_of(bm.rotation[i]);
       ex rot = (w.transpose().mul(bm.inertia).mul(w))(0, 0);
-      out.T += GiNaC::numeric(1, 2) * (bm.mass * vel2 + rot);
+      part.T += GiNaC::numeric(1, 2) * (bm.mass * vel2 + rot);
     }
   }
 
   void spring(const Element& e, const Spring& s) {
+    EnergyPart& part = begin("element", e.name, e.loc);
     std::string who = fmt::format("element '{}'", e.name);
     Vec3 d = axis_vector(s.direction);
     ex geometric = dot(kin.displacement(s.ends[1]), d) - dot(kin.displacement(s.ends[0]), d);
@@ -67,14 +74,15 @@ struct EnergyBuilder {
     }
     require_linear_form(elong, with_road(sym), e.loc, who + " elongation");
     ex k = parse_param(s.stiffness, who + " stiffness");
-    out.V += GiNaC::numeric(1, 2) * k * GiNaC::pow(elong, 2);
+    part.V += GiNaC::numeric(1, 2) * k * GiNaC::pow(elong, 2);
     if (s.damping) {
       ex c = parse_param(*s.damping, who + " damping");
-      out.F += GiNaC::numeric(1, 2) * c * GiNaC::pow(sym.rate_of(elong), 2);
+      part.F += GiNaC::numeric(1, 2) * c * GiNaC::pow(sym.rate_of(elong), 2);
     }
   }
 
   void beam(const Element& e, const Beam& b) {
+    EnergyPart& part = begin("element", e.name, e.loc);
     std::string who = fmt::format("element '{}'", e.name);
     ex L = parse_param(b.length, who + " length");
     ex EI = parse_param(b.EI, who + " EI");
@@ -105,31 +113,36 @@ struct EnergyBuilder {
       d[j] = 1;
       ex w = du[j];
       ex slope = dot(dphi, cross(axis, d));
-      out.V += 6 * EI / GiNaC::pow(L, 3) * GiNaC::pow(w, 2) - 6 * EI / GiNaC::pow(L, 2) * w * slope +
+      part.V += 6 * EI / GiNaC::pow(L, 3) * GiNaC::pow(w, 2) - 6 * EI / GiNaC::pow(L, 2) * w * slope +
                2 * EI / L * GiNaC::pow(slope, 2);
     }
     if (b.JG) {
       ex JG = parse_param(*b.JG, who + " JG");
-      out.V += GiNaC::numeric(1, 2) * JG / L * GiNaC::pow(dot(dphi, axis), 2);
+      part.V += GiNaC::numeric(1, 2) * JG / L * GiNaC::pow(dot(dphi, axis), 2);
     }
   }
 
   void torsion(const Element& e, const Torsion& t) {
+    EnergyPart& part = begin("element", e.name, e.loc);
     std::string who = fmt::format("element '{}'", e.name);
-    ex twist = sym.parse(t.twist, scope_parameters | scope_coordinates, who + " twist");
-    require_linear_form(twist, sym.coordinates(), t.twist.loc, who + " twist");
+    ex geometric = 0;
+    if (t.bodies) {
+      Vec3 axis = axis_vector(*t.axis);
+      geometric = dot(kin.rotation((*t.bodies)[1]), axis) - dot(kin.rotation((*t.bodies)[0]), axis);
+    }
+    ex twist = deflection(t.twist, geometric, who + " twist", e.loc);
     ex k = t.stiffness ? parse_param(*t.stiffness, who + " stiffness")
                        : parse_param(*t.JG, who + " JG") / parse_param(*t.length, who + " length");
-    out.V += GiNaC::numeric(1, 2) * k * GiNaC::pow(twist, 2);
+    part.V += GiNaC::numeric(1, 2) * k * GiNaC::pow(twist, 2);
     if (t.damping) {
       ex c = parse_param(*t.damping, who + " damping");
-      out.F += GiNaC::numeric(1, 2) * c * GiNaC::pow(sym.rate_of(twist), 2);
+      part.F += GiNaC::numeric(1, 2) * c * GiNaC::pow(sym.rate_of(twist), 2);
     }
   }
 
   void loads() {
-    out.Q.assign(sym.n_coordinates(), 0);
     for (const Load& l : sym.model().loads) {
+      EnergyPart& part = begin("load", l.name, l.loc);
       std::string who = fmt::format("load '{}'", l.name);
       Vec3 u = kin.displacement(l.point);
       for (int i = 0; i < 3; ++i) {
@@ -139,7 +152,7 @@ struct EnergyBuilder {
         std::optional<ExprText> tu;
         if (l.displacement) tu = (*l.displacement)[i];
         ex ui = deflection(tu, u[i], fmt::format("{} displacement along {}", who, axis_letter(i)), l.loc);
-        for (size_t r = 0; r < sym.n_coordinates(); ++r) out.Q[r] += f * linear_coefficient(ui, sym.x(r));
+        for (size_t r = 0; r < sym.n_coordinates(); ++r) part.Q[r] += f * linear_coefficient(ui, sym.x(r));
       }
     }
   }
@@ -156,14 +169,26 @@ Energies lagrange_energies(const SymbolTable& symbols, const Kinematics& kin) {
     else if (auto t = std::get_if<Torsion>(&e.kind)) b.torsion(e, *t);
   }
   b.loads();
-  b.out.T = b.out.T.expand();
-  b.out.V = b.out.V.expand();
-  b.out.F = b.out.F.expand();
-  for (auto& q : b.out.Q) q = q.expand();
-  return b.out;
+  Energies& en = b.out;
+  en.Q.assign(symbols.n_coordinates(), 0);
+  for (auto& p : en.parts) {
+    p.T = p.T.expand();
+    p.V = p.V.expand();
+    p.F = p.F.expand();
+    for (auto& q : p.Q) q = q.expand();
+    en.T += p.T;
+    en.V += p.V;
+    en.F += p.F;
+    for (size_t r = 0; r < en.Q.size(); ++r) en.Q[r] += p.Q[r];
+  }
+  return en;
 }
 
 LinearSystem lagrange_equations(const SymbolTable& s, const Energies& en) {
+  return lagrange_equations(s, en.T, en.V, en.F, en.Q);
+}
+
+LinearSystem lagrange_equations(const SymbolTable& s, const ex& T, const ex& V, const ex& F, const std::vector<ex>& Q) {
   const size_t n = s.n_coordinates();
   const size_t ny = s.road().size(), nf = s.loads().size();
   LinearSystem sys;
@@ -179,10 +204,10 @@ LinearSystem lagrange_equations(const SymbolTable& s, const Energies& en) {
   sys.B_load = GiNaC::matrix(n, nf);
   for (size_t r = 0; r < n; ++r) {
     // d/dt of a function of q and q': chain rule through q' -> q'' and q -> q'.
-    ex p = en.T.diff(s.v(r));
+    ex p = T.diff(s.v(r));
     ex dpdt = 0;
     for (size_t j = 0; j < n; ++j) dpdt += p.diff(s.v(j)) * s.a(j) + p.diff(s.x(j)) * s.v(j);
-    ex eq = (dpdt - en.T.diff(s.x(r)) + en.F.diff(s.v(r)) + en.V.diff(s.x(r)) - en.Q[r]).expand();
+    ex eq = (dpdt - T.diff(s.x(r)) + F.diff(s.v(r)) + V.diff(s.x(r)) - Q[r]).expand();
     ex rebuilt = 0;
     for (size_t j = 0; j < n; ++j) {
       sys.M(r, j) = eq.diff(s.a(j));

@@ -11,11 +11,22 @@
 
 namespace eomc {
 
+// What one body, element or load puts into the energies; the check uses the parts to name
+// the model items behind an entry where the routes differ.
+struct EnergyPart {
+  std::string kind;  // "body", "element" or "load"
+  std::string name;
+  SourceLoc loc;
+  GiNaC::ex T, V, F;
+  std::vector<GiNaC::ex> Q;
+};
+
 struct Energies {
   GiNaC::ex T;               // kinetic energy, quadratic in the rates
   GiNaC::ex V;               // potential energy of springs and sections, with road inputs
   GiNaC::ex F;               // Rayleigh dissipation function
   std::vector<GiNaC::ex> Q;  // generalized forces by virtual work of the loads
+  std::vector<EnergyPart> parts;  // T, V, F, Q are the sums of these
 };
 
 // Forms the energies from body motions and element deflections. Explicit deflections in the
@@ -26,6 +37,8 @@ Energies lagrange_energies(const SymbolTable& symbols, const Kinematics& kin);
 // Applies Lagrange's equation for non-conservative systems (thesis eq 101),
 // d/dt(dT/dq') - dT/dq + dF/dq' + dV/dq = Q, and collects M, C, K and the input matrices.
 LinearSystem lagrange_equations(const SymbolTable& symbols, const Energies& energies);
+LinearSystem lagrange_equations(const SymbolTable& symbols, const GiNaC::ex& T, const GiNaC::ex& V,
+                                const GiNaC::ex& F, const std::vector<GiNaC::ex>& Q);
 
 // Both steps.
 LinearSystem derive_lagrange(const SymbolTable& symbols, const Kinematics& kin);

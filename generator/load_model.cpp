@@ -464,9 +464,22 @@ class ModelBuilder {
   }
 
   Torsion read_torsion(const toml::table& t, const std::string& where, const SourceLoc& at) {
-    r_.only_keys(t, {"name", "kind", "twist", "stiffness", "JG", "length", "damping"}, where);
+    r_.only_keys(t, {"name", "kind", "twist", "bodies", "axis", "stiffness", "JG", "length", "damping"}, where);
     Torsion s;
-    s.twist = r_.expr_of(r_.need(t, "twist", where, at), where + " twist");
+    s.twist = r_.opt_expr(t, "twist", where);
+    if (const toml::node* b = t.get("bodies")) {
+      const toml::array* ba = b->as_array();
+      if (!ba || ba->size() != 2) r_.fail(r_.loc(*b), where + ": 'bodies' must name two bodies");
+      std::array<std::string, 2> names;
+      for (size_t i = 0; i < 2; ++i) {
+        names[i] = r_.string_of(*ba->get(i), where + " body");
+        if (names[i] != "ground" && !m_.find_body(names[i]))
+          r_.fail(r_.loc(*ba->get(i)), fmt::format("{}: unknown body '{}'", where, names[i]));
+      }
+      s.bodies = names;
+      s.axis = r_.axis_of(r_.need(t, "axis", where, at), where + " axis");
+    }
+    if (!s.twist && !s.bodies) r_.fail(at, where + ": needs 'twist', or 'bodies' and 'axis'");
     s.stiffness = r_.opt_expr(t, "stiffness", where);
     s.JG = r_.opt_expr(t, "JG", where);
     s.length = r_.opt_expr(t, "length", where);
@@ -487,6 +500,11 @@ class ModelBuilder {
       r_.only_keys(t, {"name", "points", "allows"}, "a connection");
       c.name = r_.string_of(r_.need(t, "name", "a connection", c.loc), "connection name");
       c.loc = r_.loc(*t.get("name"));
+      if (!valid_name(c.name)) r_.fail(c.loc, fmt::format("invalid connection name '{}'", c.name));
+      for (const auto& e : m_.elements)
+        if (e.name == c.name) r_.fail(c.loc, fmt::format("connection name '{}' is already an element name", c.name));
+      for (const auto& o : m_.connections)
+        if (o.name == c.name) r_.fail(c.loc, fmt::format("duplicate connection name '{}'", c.name));
       std::string where = fmt::format("connection '{}'", c.name);
       const toml::node& pts = r_.need(t, "points", where, c.loc);
       const toml::array* pa = pts.as_array();

@@ -14,6 +14,7 @@ enum ExitCode : int {
   exit_usage = 1,        // bad command line
   exit_model_error = 2,  // the model file is wrong (syntax, symbols, physics checks)
   exit_unsupported = 3,  // the model uses a feature this version cannot derive yet
+  exit_check_failed = 4, // the Lagrange and Newton-Euler routes give different equations
   exit_io_error = 5,     // a file could not be read or written
   exit_internal = 70,    // an eomc bug
 };

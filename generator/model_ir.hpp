@@ -113,12 +113,16 @@ struct Beam {
   std::optional<Vec3Text> tip_rotation;      // tip rotation relative to the root
 };
 
-// Torsion section (JG/L) or torsional spring (stiffness) on a relative rotation.
+// Torsion section (JG/L) or torsional spring (stiffness) on a relative rotation: the rotation of
+// bodies[1] relative to bodies[0] about `axis`, or an explicit `twist` (or both, then the
+// Lagrange route uses the twist and the Newton-Euler route the bodies).
 struct Torsion {
   std::optional<ExprText> stiffness;
   std::optional<ExprText> JG, length;
   std::optional<ExprText> damping;
-  ExprText twist;  // relative rotation, linear in the coordinates
+  std::optional<ExprText> twist;  // relative rotation, linear in the coordinates
+  std::optional<std::array<std::string, 2>> bodies;
+  std::optional<Axis> axis;
 };
 
 struct Element {

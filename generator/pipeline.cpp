@@ -6,19 +6,26 @@
 
 namespace eomc {
 
-Derivation derive_model(Model model) {
+Derivation derive_model(Model model, const std::map<std::string, GiNaC::numeric>& overrides) {
   Derivation d;
   d.model = std::make_unique<Model>(std::move(model));
-  d.symbols = std::make_unique<SymbolTable>(*d.model);
+  d.symbols = std::make_unique<SymbolTable>(*d.model, overrides);
   d.kinematics = std::make_unique<Kinematics>(*d.symbols);
   d.energies = lagrange_energies(*d.symbols, *d.kinematics);
   d.lagrange = lagrange_equations(*d.symbols, d.energies);
+  d.newton = derive_newton_euler(*d.symbols, *d.kinematics);
   std::vector<SourceLoc> locs;
   for (const auto& c : d.model->coordinates) locs.push_back(c.loc);
   d.solved = solve_accelerations(d.lagrange, d.symbols->parameter_values(), SourceLoc{d.model->file, 0, 0}, locs);
   return d;
 }
 
-Derivation derive_model_file(const std::string& path) { return derive_model(load_model(path)); }
+Derivation derive_model_file(const std::string& path, const std::map<std::string, GiNaC::numeric>& overrides) {
+  return derive_model(load_model(path), overrides);
+}
+
+CheckReport check(const Derivation& d, int points) {
+  return check_routes(*d.symbols, *d.kinematics, d.energies, d.lagrange, d.newton, points);
+}
 
 }  // namespace eomc

@@ -7,6 +7,8 @@
 #include "kinematics.hpp"
 #include "lagrange_route.hpp"
 #include "linear_system.hpp"
+#include "newton_euler_route.hpp"
+#include "route_check.hpp"
 #include "model_ir.hpp"
 #include "symbols.hpp"
 
@@ -19,13 +21,18 @@ struct Derivation {
   std::unique_ptr<Kinematics> kinematics;
   Energies energies;
   LinearSystem lagrange;
+  NewtonEulerResult newton;
   // The system at the model's parameter values, solved for the accelerations. Solving is
   // part of deriving: a model whose mass matrix is singular is rejected by every command.
   SolvedSystem solved;
 };
 
-// Runs every stage that exists for a model file. Throws ModelError on a user's mistake.
-Derivation derive_model_file(const std::string& path);
-Derivation derive_model(Model model);
+// Runs both routes on a model file. Throws ModelError on a user's mistake. `overrides`
+// replaces parameter values (exact) before anything is evaluated.
+Derivation derive_model_file(const std::string& path, const std::map<std::string, GiNaC::numeric>& overrides = {});
+Derivation derive_model(Model model, const std::map<std::string, GiNaC::numeric>& overrides = {});
+
+// The two-route check of a derivation.
+CheckReport check(const Derivation& d, int points = 3);
 
 }  // namespace eomc

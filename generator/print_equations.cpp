@@ -96,7 +96,11 @@ std::string listing_name_input_rate(const std::string& in) {
   return u.substr(0, i) + "D" + u.substr(i);
 }
 
-std::string appendix_c_listing(const SolvedSystem& s) {
+namespace {
+
+// Rows "HEADING i" / "1.0 LABEL =+(coef)NAME ..." over the columns of G in the thesis's order.
+std::string listing(const SolvedSystem& s, const GiNaC::matrix& rows, const std::vector<std::string>& labels,
+                    const std::vector<std::string>& headings) {
   const size_t n = s.n(), ny = s.road_inputs.size(), nf = s.load_inputs.size();
   // Columns in the order of the thesis's Table II/IV: X, VX, loads, Y, YD.
   std::vector<std::pair<size_t, std::string>> columns;
@@ -107,12 +111,12 @@ std::string appendix_c_listing(const SolvedSystem& s) {
   for (size_t k = 0; k < ny; ++k) columns.emplace_back(s.col_ydot(k), listing_name_input_rate(s.road_inputs[k]));
 
   std::string out;
-  for (size_t i = 0; i < n; ++i) {
-    out += fmt::format("EQUATION {}\n", i + 1);
-    std::string line = fmt::format("1.0 {} =", listing_name_a(s.coordinates[i]));
+  for (size_t i = 0; i < labels.size(); ++i) {
+    out += headings[i] + "\n";
+    std::string line = fmt::format("1.0 {} =", labels[i]);
     int on_line = 0;
     for (const auto& [col, name] : columns) {
-      double g = to_double(s.G(i, col));
+      double g = to_double(rows(i, col));
       if (std::fabs(g) <= 0.0001) continue;  // the thesis's print threshold (TRB card 583)
       if (on_line == 3) {
         out += line + "\n";
@@ -125,6 +129,23 @@ std::string appendix_c_listing(const SolvedSystem& s) {
     out += line + "\n\n";
   }
   return out;
+}
+
+}  // namespace
+
+std::string appendix_c_listing(const SolvedSystem& s) {
+  std::vector<std::string> labels, headings;
+  for (size_t i = 0; i < s.n(); ++i) {
+    labels.push_back(listing_name_a(s.coordinates[i]));
+    headings.push_back(fmt::format("EQUATION {}", i + 1));
+  }
+  return listing(s, s.G, labels, headings);
+}
+
+std::string interaction_listing(const SolvedSystem& s, const std::vector<std::string>& names, const GiNaC::matrix& Z) {
+  std::vector<std::string> headings;
+  for (size_t i = 0; i < names.size(); ++i) headings.push_back(fmt::format("FORCE {}", i + 1));
+  return listing(s, Z, names, headings);
 }
 
 std::string latex_matrices(const Model& model, const LinearSystem& sys) {

@@ -20,6 +20,10 @@ std::string listing_name_input_rate(const std::string& input);
 // three terms a line, coefficients with four decimals, terms with |coef| <= 0.0001 omitted.
 std::string appendix_c_listing(const SolvedSystem& s);
 
+// The interaction forces and moments of the Newton-Euler route (rows of Z named `names`) in the
+// same layout: "FORCE i" then "1.0 NAME =+(coef)X.. ...".
+std::string interaction_listing(const SolvedSystem& s, const std::vector<std::string>& names, const GiNaC::matrix& Z);
+
 // Symbolic M, C, K and input matrices (nonzero entries), as a LaTeX document body or Markdown.
 std::string latex_matrices(const Model& model, const LinearSystem& sys);
 std::string markdown_matrices(const Model& model, const LinearSystem& sys);

@@ -57,11 +57,17 @@ std::string default_tex(const std::string& name) {
   return head + "_{" + sub + "}";
 }
 
-SymbolTable::SymbolTable(const Model& model) : model_(model) {
+SymbolTable::SymbolTable(const Model& model, const std::map<std::string, GiNaC::numeric>& overrides) : model_(model) {
+  for (const auto& [name, value] : overrides) {
+    bool plain = std::any_of(model.parameters.begin(), model.parameters.end(), [&](const auto& p) { return p.name == name; });
+    if (!plain)
+      throw ModelError({model.file, 0, 0}, fmt::format("cannot set '{}': it is not a parameter with a value in this model", name), exit_usage);
+  }
   for (const auto& p : model.parameters) {
     add(p.name, p.tex.empty() ? default_tex(p.name) : p.tex, scope_parameters, p.loc);
     plain_names_.push_back(p.name);
-    plain_values_.push_back(exact_rational(p.exact_value));
+    auto o = overrides.find(p.name);
+    plain_values_.push_back(o != overrides.end() ? o->second : exact_rational(p.exact_value));
   }
   for (const auto& d : model.derived) {
     add(d.name, d.tex.empty() ? default_tex(d.name) : d.tex, scope_parameters, d.loc);
@@ -98,6 +104,34 @@ SymbolTable::SymbolTable(const Model& model) : model_(model) {
     std::string tex = in.tex.empty() ? default_tex(in.name) : in.tex;
     ydot_.emplace_back(in.name + "_dot", "\\dot{" + tex + "}");
   }
+  // Interaction unknowns of the Newton-Euler route, last, in model order.
+  auto add_interaction = [&](const std::string& name, const std::string& owner) {
+    interaction_index_[name] = interactions_.size();
+    interactions_.push_back({GiNaC::symbol(name, "\\mathrm{" + name + "}"), name, owner});
+  };
+  static const char* force_names[3] = {"FX", "FY", "FZ"};
+  static const char* moment_names[3] = {"MX", "MY", "MZ"};
+  for (const auto& e : model.elements) {
+    if (std::holds_alternative<Spring>(e.kind) || std::holds_alternative<Torsion>(e.kind)) {
+      add_interaction(e.name, e.name);
+    } else if (std::holds_alternative<Beam>(e.kind)) {
+      for (const char* end : {"tip", "root"}) {
+        for (const char* f : force_names) add_interaction(e.name + "." + end + "." + f, e.name);
+        for (const char* m : moment_names) add_interaction(e.name + "." + end + "." + m, e.name);
+      }
+    }
+  }
+  static const Dof dofs[6] = {Dof::x, Dof::y, Dof::z, Dof::rx, Dof::ry, Dof::rz};
+  static const char* dof_names[6] = {"FX", "FY", "FZ", "MX", "MY", "MZ"};
+  for (const auto& c : model.connections)
+    for (int k = 0; k < 6; ++k)
+      if (std::find(c.allows.begin(), c.allows.end(), dofs[k]) == c.allows.end())
+        add_interaction(c.name + "." + dof_names[k], c.name);
+
+  // Implicit guides: a body direction its motion never uses is held by a reaction to ground.
+  for (const auto& b : model.bodies)
+    for (int k = 0; k < 6; ++k) add_interaction("guide." + b.name + "." + dof_names[k], b.name);
+
   for (size_t i = 0; i < x_.size(); ++i) to_rates_[x_[i]] = v_[i];
   for (size_t i = 0; i < y_.size(); ++i) to_rates_[y_[i]] = ydot_[i];
 
@@ -121,6 +155,10 @@ std::vector<std::string> SymbolTable::coordinate_names() const {
   std::vector<std::string> out;
   for (const auto& c : model_.coordinates) out.push_back(c.name);
   return out;
+}
+
+const GiNaC::symbol& SymbolTable::interaction(const std::string& name) const {
+  return interactions_.at(interaction_index_.at(name)).sym;
 }
 
 const GiNaC::symbol& SymbolTable::road_input(const std::string& name) const {
@@ -246,6 +284,16 @@ GiNaC::exmap SymbolTable::parameter_values(const std::map<std::string, GiNaC::nu
     values[s] = v;
   }
   return values;
+}
+
+GiNaC::ex SymbolTable::without_derived(const GiNaC::ex& e) const {
+  GiNaC::ex out = e;
+  // Later derived parameters may use earlier ones: substitute from the last to the first.
+  for (auto it = model_.derived.rbegin(); it != model_.derived.rend(); ++it) {
+    const GiNaC::symbol& s = table_.at(it->name).sym;
+    if (out.has(s)) out = out.subs(GiNaC::exmap{{s, derived_.at(s)}});
+  }
+  return out;
 }
 
 GiNaC::ex SymbolTable::rate_of(const GiNaC::ex& e) const { return e.subs(to_rates_); }

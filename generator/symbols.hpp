@@ -28,7 +28,9 @@ class SymbolTable {
   // accelerations) and inputs (with the rates of road inputs), in model order, and parses
   // every derived parameter. GiNaC orders terms by creation order: creating symbols here
   // and nowhere else makes printed and emitted text reproducible.
-  explicit SymbolTable(const Model& model);
+  // `overrides` replaces plain parameter values by name (a derived or unknown name is a
+  // usage error, exit code 1).
+  explicit SymbolTable(const Model& model, const std::map<std::string, GiNaC::numeric>& overrides = {});
 
   // Parses an expression, allowing only names in `scope` that are already defined.
   // Unknown names, names outside the scope and syntax errors throw ModelError at the
@@ -66,6 +68,24 @@ class SymbolTable {
   // Derived parameter symbol -> its definition in terms of earlier parameters.
   const GiNaC::exmap& derived_definitions() const { return derived_; }
 
+  // Interaction forces and moments, the unknowns of the Newton-Euler route besides the
+  // accelerations, in model order: per spring its force; per beam section the force and
+  // moment components (global X, Y, Z) on the tip body and on the root body; per connection
+  // the reaction components in the directions it constrains, on the body of its second point;
+  // per body and direction an implicit guide to ground ("guide.M1.FY"), used by the
+  // Newton-Euler route where the body's motion has no component in that direction.
+  struct InteractionSymbol {
+    GiNaC::symbol sym;
+    std::string name;   // "K11", "axle_left_inner.tip.FX", "left_front_bearing.MZ"
+    std::string owner;  // element or connection name
+  };
+  const std::vector<InteractionSymbol>& interactions() const { return interactions_; }
+  const GiNaC::symbol& interaction(const std::string& name) const;
+
+  // `e` with every derived parameter replaced by its definition, down to plain parameters:
+  // identities that hold through a definition (D64 = D62 - D63) then show as zero.
+  GiNaC::ex without_derived(const GiNaC::ex& e) const;
+
   // x -> x_dot and y -> y_dot: the time derivative of an expression linear in x and y
   // with constant coefficients.
   GiNaC::ex rate_of(const GiNaC::ex& e) const;
@@ -90,6 +110,8 @@ class SymbolTable {
   std::vector<GiNaC::symbol> p_, x_, v_, a_, y_, ydot_, f_;
   std::vector<std::string> y_names_, f_names_;
   std::vector<std::string> plain_names_;
+  std::vector<InteractionSymbol> interactions_;
+  std::map<std::string, size_t> interaction_index_;
   std::vector<GiNaC::numeric> plain_values_;
   GiNaC::exmap derived_, to_rates_;
 };

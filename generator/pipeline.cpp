@@ -13,10 +13,10 @@ Derivation derive_model(Model model, const std::map<std::string, GiNaC::numeric>
   d.kinematics = std::make_unique<Kinematics>(*d.symbols);
   d.energies = lagrange_energies(*d.symbols, *d.kinematics);
   d.lagrange = lagrange_equations(*d.symbols, d.energies);
-  d.newton = derive_newton_euler(*d.symbols, *d.kinematics);
   std::vector<SourceLoc> locs;
   for (const auto& c : d.model->coordinates) locs.push_back(c.loc);
   d.solved = solve_accelerations(d.lagrange, d.symbols->parameter_values(), SourceLoc{d.model->file, 0, 0}, locs);
+  d.newton = derive_newton_euler(*d.symbols, *d.kinematics);
   return d;
 }
 

@@ -7,7 +7,8 @@ add_executable(eomc_tests
   test_loader_errors.cpp
   test_small_models.cpp
   test_tractor.cpp
-  test_printers.cpp)
+  test_printers.cpp
+  test_route_check.cpp)
 target_link_libraries(eomc_tests PRIVATE eomc_generator eomc_runtime GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(eomc_tests PRIVATE
   EOMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -12,9 +12,11 @@ add_library(eomc_generator STATIC
   solve.cpp
   print_equations.cpp
   pipeline.cpp
+  scenario.cpp
+  simulate_command.cpp
   cli.cpp)
 target_include_directories(eomc_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(eomc_generator PUBLIC PkgConfig::GINAC fmt::fmt tomlplusplus::tomlplusplus CLI11::CLI11)
+target_link_libraries(eomc_generator PUBLIC eomc_runtime PkgConfig::GINAC fmt::fmt tomlplusplus::tomlplusplus CLI11::CLI11)
 
 add_executable(eomc main.cpp)
 target_link_libraries(eomc PRIVATE eomc_generator)

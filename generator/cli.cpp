@@ -2,6 +2,7 @@
 #include "cli.hpp"
 
 #include <cstdio>
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -14,6 +15,7 @@
 #include "model_error.hpp"
 #include "pipeline.hpp"
 #include "print_equations.hpp"
+#include "simulate_command.hpp"
 #include "symbols.hpp"
 
 namespace eomc {
@@ -126,6 +128,17 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   check_cmd->add_option("--points", o.points, "random rational parameter points for comparing G (default 3)")
       ->check(CLI::Range(1, 100));
 
+  SimulateRequest sim;
+  std::vector<std::string> sim_sets;
+  CLI::App* simulate = app.add_subcommand("simulate", "integrate a model over a scenario: CSV per case and an SVG plot");
+  simulate->add_option("model", sim.model_path, "model file (TOML)")->required();
+  simulate->add_option("scenario", sim.scenario_path, "scenario file (TOML)")->required();
+  simulate->add_option("-o,--output", sim.output_dir, "output directory (default out/<model>/<scenario>)");
+  simulate->add_option("--set", sim_sets, "override a parameter in every case: NAME=VALUE (repeatable)");
+  simulate->add_option("--method", sim.method, "override the method: rkg, rk4, dopri5, exponential");
+  simulate->add_option("--step", sim.step, "override the step (s)");
+  simulate->add_flag("--skip-check", sim.skip_check, "do not compare the two routes first");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -138,6 +151,15 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
 
   try {
     if (check_cmd->parsed()) return run_check(o, out);
+    if (simulate->parsed()) {
+      sim.overrides = parse_overrides(sim_sets);
+      if (sim.output_dir.empty())
+        sim.output_dir = (std::filesystem::path("out") / std::filesystem::path(sim.model_path).stem() /
+                          std::filesystem::path(sim.scenario_path).stem()).string();
+      sim.progress = isatty(fileno(stderr)) != 0;
+      if (sim.skip_check) err << "eomc: warning: --skip-check: the two routes were not compared\n";
+      return simulate_command(sim, out, err);
+    }
     std::string text = render_print(o, err);
     if (o.output.empty()) out << text << std::flush;
     else write_atomically(o.output, text);

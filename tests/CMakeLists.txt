@@ -8,7 +8,11 @@ add_executable(eomc_tests
   test_small_models.cpp
   test_tractor.cpp
   test_printers.cpp
-  test_route_check.cpp)
+  test_route_check.cpp
+  test_integrators.cpp
+  test_dormand_prince.cpp
+  test_svg_plot.cpp
+  test_simulate.cpp)
 target_link_libraries(eomc_tests PRIVATE eomc_generator eomc_runtime GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(eomc_tests PRIVATE
   EOMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -1,0 +1,167 @@
+// The simulation driver: steps, samples, splits at input breakpoints, diagnoses instability.
+#include "eomc/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "eomc/dormand_prince.hpp"
+#include "eomc/runge_kutta.hpp"
+#include "eomc/stability.hpp"
+
+namespace eomc::rt {
+
+const char* method_name(Method m) {
+  switch (m) {
+    case Method::rkg: return "rkg";
+    case Method::rk4: return "rk4";
+    case Method::dopri5: return "dopri5";
+    case Method::exponential: return "exponential";
+  }
+  return "?";
+}
+
+bool parse_method(const std::string& name, Method& out) {
+  for (Method m : {Method::rkg, Method::rk4, Method::dopri5, Method::exponential})
+    if (name == method_name(m)) {
+      out = m;
+      return true;
+    }
+  return false;
+}
+
+namespace {
+
+// The explanation of an explicit method's blow-up, from the state matrix's eigenvalues.
+std::string instability_message(const SimulationProblem& p, const SimulationOptions& o, double t, double size) {
+  StabilityLimit s = rk4_step_limit(p.A);
+  std::string out = fmt::format("{} became unstable at t = {:.6g} s (|x| = {:.3g}): the state matrix's largest eigenvalue magnitude is "
+                                "{:.6g} 1/s",
+                                method_name(o.method), t, size, s.max_eigenvalue_magnitude);
+  if (s.system_unstable) return out + "; the model itself is unstable (an eigenvalue has a positive real part)";
+  return out + fmt::format("; {} needs h < {:.6g} s (given {:.6g} s, limited by the eigenvalue {:.6g}{:+.6g}i); use a smaller step "
+                           "or method = \"exponential\"",
+                           method_name(o.method), s.h_max, o.h, s.limiting_eigenvalue.real(), s.limiting_eigenvalue.imag());
+}
+
+}  // namespace
+
+SimulationResult simulate(const SimulationProblem& p, const SimulationOptions& o) {
+  SimulationResult res;
+  const Eigen::Index m = p.B.cols();
+  Eigen::VectorXd u(m), x = p.x0;
+  auto inputs = [&](double t, Eigen::VectorXd& out) {
+    out.resize(m);
+    if (p.inputs) p.inputs(t, out);
+    else out.setZero();
+  };
+  Rhs f = [&](double t, const Eigen::VectorXd& xs, Eigen::VectorXd& dx) {
+    Eigen::VectorXd us(m);
+    inputs(t, us);
+    if (p.rhs) return p.rhs(t, xs, us, dx);
+    dx = p.A * xs + p.B * us;
+    return 0;
+  };
+  auto record = [&](double t, const Eigen::VectorXd& xs) {
+    Eigen::VectorXd us(m);
+    inputs(t, us);
+    res.samples.push_back({t, xs, us});
+  };
+  const double span = p.t1 - p.t0;
+  auto report = [&](double t) {
+    if (o.progress) o.progress(std::clamp((t - p.t0) / span, 0.0, 1.0));
+  };
+
+  double t = p.t0;
+  record(t, x);
+  if (o.method == Method::dopri5) {
+    DormandPrince54 dp(o.rtol, o.atol);
+    // Restart at each breakpoint so that no step straddles a kink of the input.
+    std::vector<double> stops;
+    for (double b : p.breakpoints)
+      if (b > p.t0 && b < p.t1) stops.push_back(b);
+    stops.push_back(p.t1);
+    std::sort(stops.begin(), stops.end());
+    double dt_out = o.output_interval > 0 ? o.output_interval : o.h * o.output_every;
+    double next_out = p.t0 + dt_out;
+    for (double stop : stops) {
+      double h = o.h;
+      while (t < stop - 1e-15 * std::max(1.0, std::fabs(stop))) {
+        StepStatus st = dp.step(f, t, x, h, stop);
+        ++res.steps;
+        if (st != StepStatus::ok) {
+          res.status = st;
+          res.t_stop = t;
+          res.message = fmt::format("dopri5 stopped at t = {:.6g} s: {}", t,
+                                    st == StepStatus::step_too_small ? "the step became too small for the tolerance"
+                                    : st == StepStatus::rhs_failed   ? "the right-hand side failed"
+                                                                     : "the state is not finite");
+          return res;
+        }
+        while (next_out <= t + 1e-12 * dt_out) {
+          record(next_out, dp.interpolate(std::min(next_out, t)));
+          next_out += dt_out;
+        }
+        report(t);
+      }
+    }
+    if (res.samples.back().t < p.t1 - 1e-12) record(p.t1, x);
+    res.t_stop = t;
+    return res;
+  }
+
+  const long n_steps = std::lround(span / o.h);
+  double scale = std::max(1e-300, x.cwiseAbs().maxCoeff());
+  StabilityLimit limit;
+  bool have_limit = false;
+  RungeKuttaGill rkg(x.size());
+  ClassicRK4 rk4(x.size());
+  LtiExponential* expo = nullptr;
+  std::unique_ptr<LtiExponential> expo_owner;
+  if (o.method == Method::exponential) {
+    expo_owner = std::make_unique<LtiExponential>(p.A, p.B, o.input_degree);
+    expo = expo_owner.get();
+  }
+  for (long k = 1; k <= n_steps; ++k) {
+    const double t_target = p.t0 + static_cast<double>(k) * o.h;
+    StepStatus st;
+    if (expo) {
+      // Split the step at input breakpoints: the interpolating polynomial needs a smooth input.
+      st = StepStatus::ok;
+      for (double b : p.breakpoints)
+        if (b > t + 1e-12 && b < t_target - 1e-12 && st == StepStatus::ok) st = expo->step(inputs, t, x, b - t);
+      if (st == StepStatus::ok) st = expo->step(inputs, t, x, t_target - t);
+    } else if (o.method == Method::rkg) {
+      st = rkg.step(f, t, x, o.h);
+    } else {
+      st = rk4.step(f, t, x, o.h);
+    }
+    t = t_target;  // no drift of the time grid
+    ++res.steps;
+    inputs(t, u);
+    if (u.size() > 0) scale = std::max(scale, u.cwiseAbs().maxCoeff());
+    const double size = x.cwiseAbs().maxCoeff();
+    bool runaway = false;
+    if (st == StepStatus::ok && !expo && size > 1e3 * scale) {
+      if (!have_limit) {
+        limit = rk4_step_limit(p.A);
+        have_limit = true;
+      }
+      runaway = o.h > limit.h_max || limit.system_unstable;
+    }
+    if (st != StepStatus::ok || runaway) {
+      res.status = st == StepStatus::rhs_failed ? st : StepStatus::blew_up;
+      res.t_stop = t;
+      res.message = st == StepStatus::rhs_failed ? fmt::format("the right-hand side failed at t = {:.6g} s", t)
+                                                 : instability_message(p, o, t, size);
+      return res;
+    }
+    if (k % o.output_every == 0 || k == n_steps) record(t, x);
+    if (k % std::max(1L, n_steps / 100) == 0) report(t);
+  }
+  res.t_stop = t;
+  return res;
+}
+
+}  // namespace eomc::rt

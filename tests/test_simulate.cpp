@@ -1,0 +1,173 @@
+// The thesis's bump run (section VIII): accuracy and order of RKG, the exact LTI method at any
+// step, the stability diagnosis for explicit methods on stiff axles, and the command's files.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "model_error.hpp"
+#include "simulate_command.hpp"
+#include "symbols.hpp"
+#include "test_helpers.hpp"
+
+namespace {
+
+using namespace eomc::testing;
+
+struct History {
+  std::vector<double> t, x10;
+};
+
+eomc::SimulateRequest bump(const std::string& method, double step, const std::string& which = "soft") {
+  eomc::SimulateRequest r;
+  r.model_path = source_path("models/tractor.toml");
+  r.scenario_path = source_path("models/tractor/bump.toml");
+  r.method = method;
+  r.step = step;
+  r.only_case = which;
+  r.skip_check = true;  // the check has its own tests; here it would only cost time
+  r.rtol = 1e-12;
+  r.atol = 1e-14;
+  return r;
+}
+
+History run_case(const eomc::SimulateRequest& req) {
+  std::ostringstream err;
+  auto runs = eomc::run_scenario(req, err);
+  EXPECT_EQ(runs.size(), 1u);
+  History out;
+  for (const auto& row : runs[0].rows) {
+    out.t.push_back(row[0]);
+    out.x10.push_back(row[1]);  // outputs start with x10
+  }
+  return out;
+}
+
+double peak(const History& r) {
+  double p = 0;
+  for (double v : r.x10) p = std::max(p, std::fabs(v));
+  return p;
+}
+
+// Largest difference over the samples both runs share (every 20 ms), for t <= t_max.
+double max_difference(const History& a, const History& b, double t_max = 1e9) {
+  double d = 0;
+  for (size_t i = 0; i < a.t.size(); ++i)
+    for (size_t j = 0; j < b.t.size(); ++j)
+      if (std::fabs(a.t[i] - b.t[j]) < 1e-9 && a.t[i] <= t_max) d = std::max(d, std::fabs(a.x10[i] - b.x10[j]));
+  return d;
+}
+
+// Reference: adaptive Dormand-Prince at rtol 1e-12, restarted at the input's kinks.
+const History& reference(const std::string& which) {
+  static std::map<std::string, History> refs;
+  if (!refs.count(which)) refs[which] = run_case(bump("dopri5", 0.001, which));
+  return refs[which];
+}
+
+TEST(BumpRun, PeakOfTheInnerWheelIsTheBumpHeightScale) {
+  // The wheel rides up the 0.416 ft bump (Z down: negative); the tyre deflects, so the peak is
+  // a little under the bump height.
+  double p = peak(reference("soft"));
+  EXPECT_GT(p, 0.3);
+  EXPECT_LT(p, 0.416);
+}
+
+TEST(BumpRun, RungeKuttaGillAtOneMillisecondMatchesTheReference) {
+  const History& ref = reference("soft");
+  EXPECT_LT(max_difference(run_case(bump("rkg", 0.001)), ref), 1e-3 * peak(ref));
+}
+
+TEST(BumpRun, RungeKuttaGillErrorFallsSixteenfoldWhenTheStepIsHalved) {
+  // Up to t = 0.68 s: after the bump's end at 0.6815 s the 1 ms steps straddle the kink of
+  // y33_dot (the 0.5 ms steps meet it exactly), which is a first-order event, not RKG's order.
+  const History& ref = reference("soft");
+  // (The thesis's 1 ms against 0.5 ms; at 2 ms the axles' fastest mode, |lambda| h = 2.7, is at
+  // the edge of RKG's stability region, where the error is not yet asymptotic.)
+  double e1 = max_difference(run_case(bump("rkg", 0.001)), ref, 0.68);
+  double e2 = max_difference(run_case(bump("rkg", 0.0005)), ref, 0.68);
+  EXPECT_GT(e1 / e2, 12.0) << e1 << " " << e2;
+  EXPECT_LT(e1 / e2, 20.0) << e1 << " " << e2;
+}
+
+class ExactAtAnyStep : public ::testing::TestWithParam<double> {};
+
+TEST_P(ExactAtAnyStep, ExponentialMethodMatchesTheReference) {
+  const History& ref = reference("soft");
+  EXPECT_LT(max_difference(run_case(bump("exponential", GetParam())), ref), 1e-9 * peak(ref));
+}
+
+INSTANTIATE_TEST_SUITE_P(Steps, ExactAtAnyStep, ::testing::Values(0.001, 0.004, 0.02));
+
+class StiffAxleRun : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};
+
+eomc::SimulateRequest stiff(const std::string& method, double step, const char* EI, const char* JG) {
+  eomc::SimulateRequest r = bump(method, step, "soft");
+  r.overrides = {{"EI", eomc::exact_rational(EI)}, {"JG", eomc::exact_rational(JG)}};
+  return r;
+}
+
+TEST_P(StiffAxleRun, ExplicitMethodStopsWithTheDiagnosis) {
+  auto [EI, JG] = GetParam();
+  for (const char* method : {"rkg", "rk4"}) {
+    std::ostringstream err;
+    try {
+      eomc::run_scenario(stiff(method, 0.001, EI, JG), err);
+      ADD_FAILURE() << method << " at 1 ms on stiff axles should stop";
+    } catch (const eomc::ModelError& e) {
+      std::string msg = e.what();
+      EXPECT_NE(msg.find(std::string(method) + " became unstable at t = "), std::string::npos) << msg;
+      EXPECT_NE(msg.find("largest eigenvalue magnitude is"), std::string::npos) << msg;
+      EXPECT_NE(msg.find("needs h < "), std::string::npos) << msg;
+      EXPECT_EQ(msg.find("nan"), std::string::npos) << msg;
+    }
+  }
+}
+
+TEST_P(StiffAxleRun, ExponentialMethodIntegratesAtOneMillisecond) {
+  auto [EI, JG] = GetParam();
+  History ref = run_case(stiff("dopri5", 0.0001, EI, JG));
+  History exact = run_case(stiff("exponential", 0.001, EI, JG));
+  EXPECT_LT(max_difference(exact, ref), 1e-6 * peak(ref));
+}
+
+INSTANTIATE_TEST_SUITE_P(TenAndHundredTimes, StiffAxleRun,
+                         ::testing::Values(std::make_pair("1.33e7", "1.06e7"), std::make_pair("1.33e8", "1.06e8")));
+
+TEST(SimulateCommand, WritesCsvPerCaseAndThePlot) {
+  auto dir = scratch_dir("simulate");
+  CliResult r = run({"simulate", source_path("models/tractor.toml"), source_path("models/tractor/bump.toml"), "-o", dir.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::string soft = read_file((dir / "soft.csv").string());
+  EXPECT_EQ(soft.substr(0, soft.find('\n')), "t,x10,x12,x3,x4,x5,axle_left_inner.tip.FZ,axle_left_inner.tip.MX,K33,K73");
+  // 1000 steps of 1 ms, every 20th step kept, plus t = 0: 51 rows and the header.
+  EXPECT_EQ(std::count(soft.begin(), soft.end(), '\n'), 52);
+  EXPECT_TRUE(std::filesystem::exists(dir / "stiff.csv"));
+  std::string svg = read_file((dir / "plot.svg").string());
+  EXPECT_NE(svg.find("x10: inner left rear wheel"), std::string::npos);
+  EXPECT_NE(svg.find("stiff"), std::string::npos);
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    EXPECT_EQ(e.path().string().find(".eomc-tmp"), std::string::npos) << e.path();
+}
+
+TEST(SimulateCommand, AFailedRunWritesNothing) {
+  auto dir = scratch_dir("simulate-fail") / "out";
+  CliResult r = run({"simulate", source_path("models/tractor.toml"), source_path("models/tractor/bump.toml"), "-o", dir.string(),
+                     "--method", "rk4", "--set", "EI=1.33e8", "--set", "JG=1.06e8"});
+  EXPECT_EQ(r.code, 6);
+  EXPECT_NE(r.err.find("rk4 became unstable"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "soft.csv"));
+}
+
+TEST(ScenarioErrors, UnknownInputNamesTheLine) {
+  auto dir = scratch_dir("scenario-bad");
+  std::string text = read_file(source_path("models/tractor/bump.toml"));
+  text.replace(text.find("y73 = {"), 7, "y77 = {");
+  std::string scenario = write_file(dir / "bump.toml", text);
+  CliResult r = run({"simulate", source_path("models/tractor.toml"), scenario, "-o", (dir / "out").string()});
+  EXPECT_EQ(r.code, eomc::exit_model_error);
+  EXPECT_NE(r.err.find(scenario + ":"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("'y77' is not an input of the model"), std::string::npos) << r.err;
+}
+
+}  // namespace

@@ -33,8 +33,11 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
-add_subdirectory(generator)
+include(cmake/eomc.cmake)
 add_subdirectory(runtime)
+add_subdirectory(generator)
+add_subdirectory(generated)
+add_subdirectory(runtime/examples)
 
 include(CTest)
 if(BUILD_TESTING)

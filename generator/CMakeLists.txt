@@ -13,6 +13,7 @@ add_library(eomc_generator STATIC
   print_equations.cpp
   pipeline.cpp
   scenario.cpp
+  emit_cpp.cpp
   simulate_command.cpp
   cli.cpp)
 target_include_directories(eomc_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

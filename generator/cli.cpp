@@ -15,6 +15,7 @@
 #include "model_error.hpp"
 #include "pipeline.hpp"
 #include "print_equations.hpp"
+#include "emit_cpp.hpp"
 #include "simulate_command.hpp"
 #include "symbols.hpp"
 
@@ -128,6 +129,12 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   check_cmd->add_option("--points", o.points, "random rational parameter points for comparing G (default 3)")
       ->check(CLI::Range(1, 100));
 
+  std::string emit_dir;
+  CLI::App* emit = app.add_subcommand("emit", "emit the model's specialized C++ solver (header and source)");
+  emit->add_option("model", o.model_path, "model file (TOML)")->required();
+  emit->add_option("-o,--output", emit_dir, "output directory, e.g. generated/<model>")->required();
+  emit->add_flag("--skip-check", o.skip_check, "do not compare the two routes first");
+
   SimulateRequest sim;
   std::vector<std::string> sim_sets;
   CLI::App* simulate = app.add_subcommand("simulate", "integrate a model over a scenario: CSV per case and an SVG plot");
@@ -151,6 +158,16 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
 
   try {
     if (check_cmd->parsed()) return run_check(o, out);
+    if (emit->parsed()) {
+      Derivation d = derive_model_file(o.model_path);
+      require_identical_routes(d, o, err);
+      std::ifstream in(o.model_path, std::ios::binary);
+      std::ostringstream bytes;
+      bytes << in.rdbuf();
+      int changed = write_if_changed(emit_dir, emit_model(d, o.model_path, bytes.str()));
+      out << fmt::format("eomc emit: {} -> {} ({} file(s) changed)\n", o.model_path, emit_dir, changed);
+      return exit_ok;
+    }
     if (simulate->parsed()) {
       sim.overrides = parse_overrides(sim_sets);
       if (sim.output_dir.empty())

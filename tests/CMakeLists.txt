@@ -12,8 +12,9 @@ add_executable(eomc_tests
   test_integrators.cpp
   test_dormand_prince.cpp
   test_svg_plot.cpp
-  test_simulate.cpp)
-target_link_libraries(eomc_tests PRIVATE eomc_generator eomc_runtime GTest::gtest_main nlohmann_json::nlohmann_json)
+  test_simulate.cpp
+  test_emit.cpp)
+target_link_libraries(eomc_tests PRIVATE eomc_generator eomc_runtime eomc_model_tractor GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(eomc_tests PRIVATE
   EOMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   EOMC_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -14,10 +14,17 @@ add_library(eomc_generator STATIC
   pipeline.cpp
   scenario.cpp
   emit_cpp.cpp
+  compile_model.cpp
   simulate_command.cpp
   cli.cpp)
 target_include_directories(eomc_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(eomc_generator PUBLIC eomc_runtime PkgConfig::GINAC fmt::fmt tomlplusplus::tomlplusplus CLI11::CLI11)
+# Where compile-on-the-fly finds the runtime's and Eigen's headers.
+get_target_property(eomc_eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+list(GET eomc_eigen_include 0 eomc_eigen_include)
+target_compile_definitions(eomc_generator PRIVATE
+  EOMC_RUNTIME_INCLUDE_DIR="${PROJECT_SOURCE_DIR}/runtime"
+  EOMC_EIGEN_INCLUDE_DIR="${eomc_eigen_include}")
+target_link_libraries(eomc_generator PUBLIC eomc_runtime PkgConfig::GINAC fmt::fmt tomlplusplus::tomlplusplus CLI11::CLI11 ${CMAKE_DL_LIBS})
 
 add_executable(eomc main.cpp)
 target_link_libraries(eomc PRIVATE eomc_generator)

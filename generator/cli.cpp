@@ -145,6 +145,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   simulate->add_option("--method", sim.method, "override the method: rkg, rk4, dopri5, exponential");
   simulate->add_option("--step", sim.step, "override the step (s)");
   simulate->add_flag("--skip-check", sim.skip_check, "do not compare the two routes first");
+  simulate->add_flag("--compile", sim.compile, "integrate the emitted C++ solver, compiled on the fly and cached by content hash");
 
   try {
     app.parse(argc, argv);

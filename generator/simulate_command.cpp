@@ -5,9 +5,11 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 
 #include <fmt/format.h>
 
+#include "compile_model.hpp"
 #include "eomc/svg_plot.hpp"
 #include "model_error.hpp"
 #include "load_model.hpp"
@@ -45,6 +47,13 @@ std::vector<CaseRun> run_scenario(const SimulateRequest& req, std::ostream& err)
   Model base = load_model(req.model_path);
   Scenario sc = load_scenario(req.scenario_path, base);
   std::vector<CaseRun> runs;
+  std::shared_ptr<rt::GeneratedModel> compiled;
+  if (req.compile) {
+    std::ifstream in(req.model_path, std::ios::binary);
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    compiled = compile_and_load(derive_model(base), req.model_path, bytes.str(), err);
+  }
   for (const ScenarioCase& c : sc.cases) {
     if (!req.only_case.empty() && c.name != req.only_case) continue;
     std::map<std::string, GiNaC::numeric> overrides;
@@ -66,6 +75,17 @@ std::vector<CaseRun> run_scenario(const SimulateRequest& req, std::ostream& err)
     p.A.bottomRows(n) = G.leftCols(2 * n);
     p.B = Eigen::MatrixXd::Zero(2 * n, m);
     p.B.bottomRows(n) = G.rightCols(m);
+    if (compiled) {
+      // The emitted solver: parameters set at run time, its own constant matrices and RHS.
+      for (const auto& p : base.parameters)
+        compiled->set_parameter(p.name, to_double(d.symbols->parameter_values().at(d.symbols->named(p.name))));
+      p.A = compiled->A();
+      p.B = compiled->B();
+      p.rhs = [compiled](double t, const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& dx) {
+        dx.resize(x.size());
+        return compiled->rhs(t, x.data(), u.data(), dx.data());
+      };
+    }
     CompiledInputs inputs = compile_inputs(sc, *d.symbols);
     p.inputs = [progs = inputs.programs](double t, Eigen::VectorXd& u) {
       for (size_t k = 0; k < progs.size(); ++k) u[static_cast<Eigen::Index>(k)] = progs[k](t);
@@ -95,6 +115,7 @@ std::vector<CaseRun> run_scenario(const SimulateRequest& req, std::ostream& err)
     // Outputs: coordinates by index, interaction forces as rows of the Newton-Euler solution.
     CaseRun run;
     run.name = c.name;
+    run.method = fmt::format("{} at h = {} s", rt::method_name(o.method), o.h);
     std::vector<std::pair<int, Eigen::RowVectorXd>> outs;  // state index, or -1 with a force row over [x; v; u]
     std::optional<SolvedInteractions> forces;
     for (const auto& name : sc.outputs) {
@@ -179,9 +200,10 @@ int simulate_command(const SimulateRequest& req, std::ostream& out, std::ostream
   }
   for (const auto& [path, text] : files) write_file_atomically(path, text);
   for (const auto& run : runs)
-    out << fmt::format("case {}: {} steps by {}, {} samples -> {}\n", run.name, run.result.steps, "the scenario's method",
+    out << fmt::format("case {}: {} steps by {}, {} samples -> {}\n", run.name, run.result.steps, run.method,
                        run.rows.size(), (dir / (run.name + ".csv")).string());
   if (!sc.plot.empty()) out << "plot: " << (dir / "plot.svg").string() << "\n";
+  out << (req.compile ? "solver: the emitted C++, compiled on the fly\n" : "solver: the derived matrices in process (add --compile for the emitted C++)\n");
   return exit_ok;
 }
 

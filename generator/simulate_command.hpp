@@ -19,13 +19,14 @@ struct SimulateRequest {
   double step = 0;                                   // overrides when > 0
   double rtol = 0, atol = 0;                         // dopri5 tolerances, override when > 0
   std::string only_case;                             // run just this case when not empty
+  bool compile = false;                              // integrate the emitted code compiled on the fly
   bool skip_check = false;
   bool progress = false;                             // print progress to `err`
 };
 
 // One case's run, for tests and the command.
 struct CaseRun {
-  std::string name;
+  std::string name, method;
   rt::SimulationResult result;
   std::vector<std::string> columns;        // output names
   std::vector<std::vector<double>> rows;   // t then the outputs, per sample

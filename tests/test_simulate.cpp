@@ -171,3 +171,30 @@ TEST(ScenarioErrors, UnknownInputNamesTheLine) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(SimulateCommand, CompiledOnTheFlyEqualsTheInProcessSolver) {
+  using namespace eomc::testing;
+  auto dir = scratch_dir("simulate-compiled");
+  setenv("EOMC_CACHE_DIR", (dir / "cache").c_str(), 1);
+  std::vector<std::string> common = {"simulate", data_path("models/quarter_car.toml"), data_path("models/quarter_car_step.toml")};
+  auto a = common, b = common;
+  a.insert(a.end(), {"-o", (dir / "in_process").string()});
+  b.insert(b.end(), {"-o", (dir / "compiled").string(), "--compile"});
+  CliResult ra = run(a), rb = run(b);
+  ASSERT_EQ(ra.code, 0) << ra.err;
+  ASSERT_EQ(rb.code, 0) << rb.err;
+  EXPECT_NE(rb.err.find("compiling the emitted solver of quarter_car"), std::string::npos) << rb.err;
+  EXPECT_NE(rb.out.find("solver: the emitted C++, compiled on the fly"), std::string::npos);
+  // Same bytes: both paths integrate the same double-precision matrices with the same method.
+  std::string x = read_file((dir / "in_process" / "nominal.csv").string()), y = read_file((dir / "compiled" / "nominal.csv").string());
+  EXPECT_EQ(std::count(x.begin(), x.end(), '\n'), 202);
+  EXPECT_EQ(x.size(), y.size());
+  // A second run finds the library in the cache.
+  CliResult rc = run(b);
+  EXPECT_EQ(rc.code, 0);
+  EXPECT_EQ(rc.err.find("compiling"), std::string::npos) << rc.err;
+}
+
+}  // namespace

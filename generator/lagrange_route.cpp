@@ -191,17 +191,7 @@ LinearSystem lagrange_equations(const SymbolTable& s, const Energies& en) {
 LinearSystem lagrange_equations(const SymbolTable& s, const ex& T, const ex& V, const ex& F, const std::vector<ex>& Q) {
   const size_t n = s.n_coordinates();
   const size_t ny = s.road().size(), nf = s.loads().size();
-  LinearSystem sys;
-  sys.route = "Lagrange";
-  sys.coordinates = s.coordinate_names();
-  sys.road_inputs = s.road_names();
-  sys.load_inputs = s.load_names();
-  sys.M = GiNaC::matrix(n, n);
-  sys.C = GiNaC::matrix(n, n);
-  sys.K = GiNaC::matrix(n, n);
-  sys.B_road = GiNaC::matrix(n, ny);
-  sys.B_road_rate = GiNaC::matrix(n, ny);
-  sys.B_load = GiNaC::matrix(n, nf);
+  LinearSystem sys = zero_system("Lagrange", s.coordinate_names(), s.road_names(), s.load_names());
   for (size_t r = 0; r < n; ++r) {
     // d/dt of a function of q and q': chain rule through q' -> q'' and q -> q'.
     ex p = T.diff(s.v(r));

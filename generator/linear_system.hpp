@@ -17,6 +17,25 @@ struct LinearSystem {
   GiNaC::matrix B_load;       // n x (load inputs): coefficients of F
 };
 
+// A system of the given names with all matrices zero (n x n, n x road inputs, n x loads).
+inline LinearSystem zero_system(std::string route, std::vector<std::string> coordinates, std::vector<std::string> road_inputs,
+                                std::vector<std::string> load_inputs) {
+  LinearSystem s;
+  const unsigned n = static_cast<unsigned>(coordinates.size()), ny = static_cast<unsigned>(road_inputs.size()),
+                 nf = static_cast<unsigned>(load_inputs.size());
+  s.route = std::move(route);
+  s.coordinates = std::move(coordinates);
+  s.road_inputs = std::move(road_inputs);
+  s.load_inputs = std::move(load_inputs);
+  s.M = GiNaC::matrix(n, n);
+  s.C = GiNaC::matrix(n, n);
+  s.K = GiNaC::matrix(n, n);
+  s.B_road = GiNaC::matrix(n, ny);
+  s.B_road_rate = GiNaC::matrix(n, ny);
+  s.B_load = GiNaC::matrix(n, nf);
+  return s;
+}
+
 // The system at numeric parameter values, solved for the accelerations:
 // q'' = G [q; q'; y; y'; F], with G = M^-1 [-K, -C, B_y, B_ydot, B_F]. Exact rationals.
 struct SolvedSystem {

@@ -121,20 +121,7 @@ class Builder {
   }
 
   LinearSystem empty_system() const {
-    LinearSystem ls;
-    ls.route = "Newton-Euler";
-    ls.coordinates = sym_.coordinate_names();
-    ls.road_inputs = sym_.road_names();
-    ls.load_inputs = sym_.load_names();
-    const unsigned n = static_cast<unsigned>(n_), ny = static_cast<unsigned>(sym_.road().size()),
-                   nf = static_cast<unsigned>(sym_.loads().size());
-    ls.M = GiNaC::matrix(n, n);
-    ls.C = GiNaC::matrix(n, n);
-    ls.K = GiNaC::matrix(n, n);
-    ls.B_road = GiNaC::matrix(n, ny);
-    ls.B_road_rate = GiNaC::matrix(n, ny);
-    ls.B_load = GiNaC::matrix(n, nf);
-    return ls;
+    return zero_system("Newton-Euler", sym_.coordinate_names(), sym_.road_names(), sym_.load_names());
   }
 
   void add_part(const char* kind, const std::string& name, const std::vector<ex>& Q) {

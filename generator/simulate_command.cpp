@@ -21,12 +21,6 @@ namespace eomc {
 
 namespace {
 
-Eigen::MatrixXd to_eigen(const GiNaC::matrix& m) {
-  Eigen::MatrixXd out(m.rows(), m.cols());
-  for (unsigned i = 0; i < m.rows(); ++i)
-    for (unsigned j = 0; j < m.cols(); ++j) out(i, j) = to_double(m(i, j));
-  return out;
-}
 
 void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
   std::filesystem::path tmp = path;

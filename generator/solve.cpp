@@ -14,6 +14,13 @@ double to_double(const GiNaC::ex& e) {
   return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
 }
 
+Eigen::MatrixXd to_eigen(const GiNaC::matrix& m) {
+  Eigen::MatrixXd out(m.rows(), m.cols());
+  for (unsigned i = 0; i < m.rows(); ++i)
+    for (unsigned j = 0; j < m.cols(); ++j) out(i, j) = to_double(m(i, j));
+  return out;
+}
+
 namespace {
 
 GiNaC::matrix numeric_matrix(const GiNaC::matrix& m, const GiNaC::exmap& values) {

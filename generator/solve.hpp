@@ -1,6 +1,7 @@
 // Numeric evaluation of a derived system and its exact solution for the accelerations.
 #pragma once
 
+#include <Eigen/Dense>
 #include <ginac/ginac.h>
 
 #include "linear_system.hpp"
@@ -15,7 +16,8 @@ namespace eomc {
 SolvedSystem solve_accelerations(const LinearSystem& sys, const GiNaC::exmap& values, const SourceLoc& model_loc,
                                  const std::vector<SourceLoc>& coordinate_locs = {});
 
-// An exact numeric GiNaC value as a double.
+// An exact numeric GiNaC value as a double, and a numeric matrix as an Eigen one.
 double to_double(const GiNaC::ex& e);
+Eigen::MatrixXd to_eigen(const GiNaC::matrix& m);
 
 }  // namespace eomc

@@ -38,12 +38,6 @@ TEST(GeneratedCode, EmissionIsDeterministicWithinOneProcess) {
   EXPECT_NE(a[0].text.find(eomc::fnv1a64(read_file(source_path("models/tractor.toml")))), std::string::npos);
 }
 
-Eigen::MatrixXd to_eigen(const GiNaC::matrix& m) {
-  Eigen::MatrixXd out(m.rows(), m.cols());
-  for (unsigned i = 0; i < m.rows(); ++i)
-    for (unsigned j = 0; j < m.cols(); ++j) out(i, j) = eomc::to_double(m(i, j));
-  return out;
-}
 
 double relative_difference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   return (a - b).cwiseAbs().maxCoeff() / std::max(1.0, b.cwiseAbs().maxCoeff());
@@ -52,7 +46,7 @@ double relative_difference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
 TEST(LinkedSolver, StateMatricesEqualTheExactDerivation) {
   auto d = eomc::derive_model_file(source_path("models/tractor.toml"));
   eomc::generated::tractor::System sys;
-  Eigen::MatrixXd G = to_eigen(d.solved.G);
+  Eigen::MatrixXd G = eomc::to_eigen(d.solved.G);
   EXPECT_LT(relative_difference(sys.A().bottomRows(29), G.leftCols(58)), 1e-12);
   EXPECT_LT(relative_difference(sys.B().bottomRows(29), G.rightCols(39)), 1e-12);
   EXPECT_EQ(sys.A().topRightCorner(29, 29), Eigen::MatrixXd::Identity(29, 29));
@@ -80,7 +74,7 @@ TEST(LinkedSolver, OutputsAreTheNewtonEulerInteractionForces) {
   sys.outputs(x.data(), u.data(), out.data());
   Eigen::VectorXd w(97);
   w << x, u;
-  Eigen::VectorXd expect = to_eigen(z.Z).topRows(81) * w;
+  Eigen::VectorXd expect = eomc::to_eigen(z.Z).topRows(81) * w;
   EXPECT_LT((out - expect).cwiseAbs().maxCoeff() / expect.cwiseAbs().maxCoeff(), 1e-10);
 }
 
@@ -89,7 +83,7 @@ TEST(LinkedSolver, ParametersAreSettableAtRunTime) {
   eomc::generated::tractor::System sys;
   EXPECT_TRUE(sys.set_parameter("EI", 1.33e7));
   EXPECT_FALSE(sys.set_parameter("KA1", 1.0));  // not a parameter of the model
-  EXPECT_LT(relative_difference(sys.A().bottomRows(29), to_eigen(stiff.solved.G).leftCols(58)), 1e-12);
+  EXPECT_LT(relative_difference(sys.A().bottomRows(29), eomc::to_eigen(stiff.solved.G).leftCols(58)), 1e-12);
 }
 
 TEST(Emitter, RunsTheCheckFirstAndWritesNothingOnDisagreement) {

@@ -7,6 +7,9 @@
 #include <string>
 #include <vector>
 
+#include <ginac/ginac.h>
+#include <gtest/gtest.h>
+
 #include "cli.hpp"
 
 namespace eomc::testing {
@@ -47,5 +50,13 @@ inline std::string write_file(const std::filesystem::path& path, const std::stri
 
 inline std::string data_path(const std::string& rel) { return std::string(EOMC_TEST_DATA) + "/" + rel; }
 inline std::string source_path(const std::string& rel) { return std::string(EOMC_SOURCE_DIR) + "/" + rel; }
+
+// Exact symbolic equality of two expressions, with both printed on failure.
+inline ::testing::AssertionResult same(const GiNaC::ex& a, const GiNaC::ex& b) {
+  if ((a - b).expand().normal().is_zero()) return ::testing::AssertionSuccess();
+  std::ostringstream os;
+  os << a << "  !=  " << b;
+  return ::testing::AssertionFailure() << os.str();
+}
 
 }  // namespace eomc::testing

@@ -14,12 +14,6 @@ namespace {
 using namespace eomc::testing;
 using GiNaC::ex;
 
-::testing::AssertionResult same(const ex& a, const ex& b) {
-  if ((a - b).expand().normal().is_zero()) return ::testing::AssertionSuccess();
-  std::ostringstream os;
-  os << a << "  !=  " << b;
-  return ::testing::AssertionFailure() << os.str();
-}
 
 const eomc::Derivation& tractor() {
   static const eomc::Derivation d = eomc::derive_model_file(source_path("models/tractor.toml"));

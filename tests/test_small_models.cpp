@@ -8,15 +8,9 @@
 namespace {
 
 using eomc::testing::data_path;
+using eomc::testing::same;
 using GiNaC::ex;
 
-// Exact symbolic equality of two expressions.
-::testing::AssertionResult same(const ex& a, const ex& b) {
-  if ((a - b).expand().normal().is_zero()) return ::testing::AssertionSuccess();
-  std::ostringstream os;
-  os << a << "  !=  " << b;
-  return ::testing::AssertionFailure() << os.str();
-}
 
 void expect_matrix(const GiNaC::matrix& got, const std::vector<std::vector<ex>>& want, const char* name) {
   ASSERT_EQ(got.rows(), want.size()) << name;

@@ -40,15 +40,9 @@ TEST(Tractor, MatricesAreSymmetricExactly) {
         EXPECT_TRUE(((*m)(i, j) - (*m)(j, i)).expand().is_zero()) << sys.coordinates[i] << "," << sys.coordinates[j];
 }
 
-Eigen::MatrixXd to_eigen(const GiNaC::matrix& m) {
-  Eigen::MatrixXd out(m.rows(), m.cols());
-  for (unsigned i = 0; i < m.rows(); ++i)
-    for (unsigned j = 0; j < m.cols(); ++j) out(i, j) = eomc::to_double(m(i, j));
-  return out;
-}
 
 TEST(Tractor, MassMatrixIsPositiveDefiniteAtTableV) {
-  Eigen::MatrixXd M = to_eigen(tractor().solved.M);
+  Eigen::MatrixXd M = eomc::to_eigen(tractor().solved.M);
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(M);
   ASSERT_EQ(es.info(), Eigen::Success);
   EXPECT_GT(es.eigenvalues().minCoeff(), 0.0);
@@ -59,7 +53,7 @@ TEST(Tractor, MassMatrixIsPositiveDefiniteAtTableV) {
 
 TEST(Tractor, StiffnessAndDampingArePositiveSemidefinite) {
   for (const auto* gm : {&tractor().solved.K, &tractor().solved.C}) {
-    Eigen::MatrixXd K = to_eigen(*gm);
+    Eigen::MatrixXd K = eomc::to_eigen(*gm);
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(K);
     ASSERT_EQ(es.info(), Eigen::Success);
     EXPECT_GT(es.eigenvalues().minCoeff(), -1e-9 * es.eigenvalues().maxCoeff());

@@ -1,4 +1,4 @@
-// DormandPrince54: accuracy against closed forms, tolerance proportionality, order, dense output, status codes.
+// DormandPrince54: closed-form accuracy, tolerance proportionality, order, dense output, statuses.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -76,12 +76,13 @@ TEST(DormandPrince, DenseOutputMatchesClosedFormInsideSteps) {
   for (int i = 0; i < 50; ++i) probes.push_back(3.0 * (i + 0.5) / 50);
   size_t next = 0;
   while (t < 3) {
+    const Eigen::VectorXd x_old = x;
     ASSERT_EQ(dp.step(oscillator, t, x, h, 3), StepStatus::ok);
     ASSERT_LE(t, 3.0);
     // The step's ends are reproduced: s = 0 gives x_old exactly, s = 1 gives x_old + (x_new -
-    // x_old), one rounding away from x_new (values are O(10)).
+    // x_old), within a rounding of x_new (|x'| <= 2 pi, so 1e-14 is a few ulps).
+    EXPECT_LT((dp.interpolate(dp.t_prev()) - x_old).norm(), 1e-14);
     EXPECT_LT((dp.interpolate(dp.t_curr()) - x).norm(), 1e-14);
-    EXPECT_LT((dp.interpolate(dp.t_prev()) - oscillator_exact(dp.t_prev())).norm(), 1e-8);
     for (; next < probes.size() && probes[next] <= dp.t_curr(); ++next) {
       ASSERT_GE(probes[next], dp.t_prev());
       // The 4th-order interpolant's own error is O((w h)^5) per step, far below the global
@@ -92,15 +93,6 @@ TEST(DormandPrince, DenseOutputMatchesClosedFormInsideSteps) {
   }
   EXPECT_EQ(t, 3.0);  // the last step is clipped to land on t_end exactly
   EXPECT_EQ(next, probes.size());
-}
-
-TEST(DormandPrince, DenseOutputStartOfStepIsExact) {
-  DormandPrince54 dp(1e-10, 1e-10);
-  Eigen::VectorXd x = oscillator_start();
-  double t = 0, h = 0;
-  ASSERT_EQ(dp.step(oscillator, t, x, h, 3), StepStatus::ok);
-  EXPECT_LT((dp.interpolate(dp.t_prev()) - oscillator_start()).norm(), 1e-14);
-  EXPECT_LT((dp.interpolate(dp.t_curr()) - x).norm(), 1e-14);
 }
 
 TEST(DormandPrince, QuadratureIsExactForPolynomials) {
@@ -134,7 +126,7 @@ TEST(DormandPrince, QuadratureIsExactForPolynomials) {
 
 TEST(DormandPrince, StabilityFunctionOfOneStep) {
   // One step of x' = x with h = 1 gives R(1), R(z) = 1 + z b^T (I - z A)^-1 1 expanded from the
-  // tableau (sympy): 1 + z + z^2/2 + z^3/6 + z^4/24 + z^5/120 + z^6/600 (HNW II, Sec. IV.2).
+  // tableau with sympy: 1 + z + z^2/2 + z^3/6 + z^4/24 + z^5/120 + z^6/600.
   Rhs grow = [](double, const Eigen::VectorXd& x, Eigen::VectorXd& dx) {
     dx = x;
     return 0;
@@ -146,23 +138,44 @@ TEST(DormandPrince, StabilityFunctionOfOneStep) {
   EXPECT_NEAR(x[0], 1 + 1 + 1.0 / 2 + 1.0 / 6 + 1.0 / 24 + 1.0 / 120 + 1.0 / 600, 1e-15);
 }
 
+// x' = (5 t^4, 0): the first component is a quartic quadrature, the second stays 0.
+int quartic_and_zero(double t, const Eigen::VectorXd&, Eigen::VectorXd& dx) {
+  dx.resize(2);
+  dx << 5 * std::pow(t, 4), 0;
+  return 0;
+}
+
 TEST(DormandPrince, ErrorEstimateAndControllerOnAQuartic) {
-  // x' = 5 t^4 from x(0) = 0: x5 = h^5 exactly and x5 - x4 = 5 h^5 sum(e_i c_i^4) =
-  // 5 h^5 * 71/270000 = (71/54000) h^5 (e = b5 - b4 of the tableau, summed by sympy). With
-  // atol negligible the scale is rtol max(|x_old|, |x_new|) = rtol h^5, so err = 71/54000/rtol,
-  // whatever h: 71/540 < 1 for rtol = 1e-2, accepted, and h grows by 0.9 err^(-1/5).
-  Rhs quartic = [](double t, const Eigen::VectorXd&, Eigen::VectorXd& dx) {
-    dx.resize(1);
-    dx[0] = 5 * std::pow(t, 4);
-    return 0;
-  };
-  DormandPrince54 dp(1e-2, 1e-300);
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(1);
-  double t = 0, h = 0.5;
-  ASSERT_EQ(dp.step(quartic, t, x, h, 5), StepStatus::ok);
+  // Both weight sets integrate cubics exactly (sum e_i c_i^k = 0 for k < 4), so from any t0,
+  // x5 - x4 = 5 h^5 sum(e_i c_i^4) = 5 h^5 * 71/270000 = (71/54000) h^5 (e = b5 - b4 of the
+  // tableau, summed by sympy), and x5 = t^5 exactly. From x(1) = 1 with h = 1 and atol
+  // negligible, the first component's scale is rtol max(|x_old|, |x_new|) = 32 rtol; the second
+  // has error 0, so the RMS norm is err = 71/54000/(32 rtol)/sqrt(2) = 0.29 for rtol = 1e-4:
+  // accepted, and h grows by 0.9 err^(-1/5).
+  DormandPrince54 dp(1e-4, 1e-300);
+  Eigen::VectorXd x(2);
+  x << 1, 0;
+  double t = 1, h = 1;
+  ASSERT_EQ(dp.step(quartic_and_zero, t, x, h, 5), StepStatus::ok);
   EXPECT_EQ(dp.rejected_steps(), 0);
-  EXPECT_EQ(t, 0.5);
-  EXPECT_NEAR(h / 0.5, 0.9 * std::pow(71.0 / 540, -0.2), 1e-12);
+  EXPECT_EQ(t, 2.0);
+  EXPECT_NEAR(x[0], 32.0, 1e-12);
+  EXPECT_NEAR(h, 0.9 * std::pow(71.0 / 54000 / (32 * 1e-4) / std::sqrt(2.0), -0.2), 1e-12);
+
+  // From x(0) = 0 the scale is rtol h^5, so err = 71/54000/rtol/sqrt(2) whatever h. For
+  // rtol = 5e-4, err = 1.86 at every h: every attempt is rejected and h shrinks by
+  // 0.9 err^(-1/5) until it falls below 1e-14 max(1, |t|).
+  DormandPrince54 tight(5e-4, 1e-300);
+  x.setZero();
+  t = 0;
+  h = 0.5;
+  EXPECT_EQ(tight.step(quartic_and_zero, t, x, h, 5), StepStatus::step_too_small);
+  EXPECT_EQ(t, 0.0);
+  EXPECT_EQ(x, Eigen::VectorXd::Zero(2));
+  const double fac = 0.9 * std::pow(71.0 / 54000 / 5e-4 / std::sqrt(2.0), -0.2);
+  long rejections = 0;
+  for (double hh = 0.5; hh >= 1e-14; hh *= fac) ++rejections;
+  EXPECT_EQ(tight.rejected_steps(), rejections);  // 138 for fac = 0.795
 }
 
 // Logistic x' = x (1 - x), x(0) = 0.1: x = 1 / (1 + 9 e^-t) (separation of variables);
@@ -226,6 +239,32 @@ TEST(DormandPrince, StartingStepFollowsHairerNorsettWanner) {
   ASSERT_EQ(dp.step(decay, t, x, h, 10), StepStatus::ok);
   EXPECT_EQ(dp.rejected_steps(), 0);
   EXPECT_NEAR(dp.t_curr() - dp.t_prev(), std::pow(2e-8, 0.2), 1e-15);
+
+  // x' = 0: d1 = 0 < 1e-5 gives h0 = 1e-6, and d1 = d2 = 0 gives h1 = max(1e-6, 1e-3 h0), so
+  // h = 1e-6; the error is then exactly 0 and the proposal grows by the maximum factor 5.
+  Rhs still = [](double, const Eigen::VectorXd& y, Eigen::VectorXd& dx) {
+    dx = Eigen::VectorXd::Zero(y.size());
+    return 0;
+  };
+  DormandPrince54 dp0(1e-6, 1e-6);
+  t = 0;
+  h = 0;
+  ASSERT_EQ(dp0.step(still, t, x, h, 10), StepStatus::ok);
+  EXPECT_DOUBLE_EQ(t, 1e-6);
+  EXPECT_DOUBLE_EQ(h, 5e-6);
+
+  // x' = 1 from x(0) = 0: d0 = 0 < 1e-5 gives h0 = 1e-6; d1 = 1/1e-6 = 1e6, d2 = 0, so
+  // h1 = (0.01/1e6)^(1/5) = 0.025 and the bound 100 h0 = 1e-4 decides.
+  Rhs unit = [](double, const Eigen::VectorXd& y, Eigen::VectorXd& dx) {
+    dx = Eigen::VectorXd::Ones(y.size());
+    return 0;
+  };
+  DormandPrince54 dp1(1e-6, 1e-6);
+  x.setZero();
+  t = 0;
+  h = 0;
+  ASSERT_EQ(dp1.step(unit, t, x, h, 10), StepStatus::ok);
+  EXPECT_DOUBLE_EQ(t, 1e-4);
 }
 
 TEST(DormandPrince, NoGrowthRightAfterARetry) {
@@ -277,8 +316,9 @@ TEST(DormandPrince, StiffProblemIsStabilityLimited) {
   DormandPrince54 dp(1e-6, 1e-6);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(1);
   ASSERT_EQ(dp.integrate(f, 0, x, 1, nullptr, 0), StepStatus::ok);
-  // Accuracy alone would allow a few dozen steps for the slow solution; the real stability
-  // interval of DOPRI5 ends near -3.3, so h <= 3.3e-3 and about 300 steps (measured 351).
+  // Accuracy alone needs 4 steps (measured, the slow solution integrated as a quadrature); the
+  // real stability interval of DOPRI5 is [-3.307, 0] (root of |R(z)| = 1, R as in
+  // StabilityFunctionOfOneStep), so h <= 3.3e-3 and at least ~300 steps (measured 351).
   EXPECT_GT(dp.accepted_steps(), 100);
   // The slow solution cos t + sin t / 1000 differs from A cos t + B sin t by about 1e-6 cos t
   // (A = 1 - 1e-6), e^-1000 vanishes, and the integration error is ~ tol (measured 4e-7).
@@ -297,7 +337,9 @@ TEST(DormandPrince, OutputsOnTheGridWithoutShorteningSteps) {
   ASSERT_EQ(dp.integrate(oscillator, 0, x, 3, record, 0.25), StepStatus::ok);
   // t0 = 0, then 0.25, 0.5, ..., 2.75 from the dense output, then t1 = 3: 13 outputs.
   ASSERT_EQ(times.size(), 13u);
-  for (size_t i = 0; i < times.size(); ++i) EXPECT_DOUBLE_EQ(times[i], 0.25 * static_cast<double>(i));
+  for (size_t i = 0; i < times.size(); ++i) {
+    EXPECT_DOUBLE_EQ(times[i], 0.25 * static_cast<double>(i));
+  }
   EXPECT_LT(worst, 1e-8);  // as in DampedOscillatorMatchesClosedForm
 
   DormandPrince54 plain(1e-10, 1e-10);
@@ -308,19 +350,25 @@ TEST(DormandPrince, OutputsOnTheGridWithoutShorteningSteps) {
 }
 
 TEST(DormandPrince, OutputGridIsRobustToRounding) {
-  // 0.3 / 0.1 rounds to 2.9999999999999996 and 6 * 0.1 to 0.6000000000000001: the grid points
-  // next to t0 = 0.3 and t1 = 0.6 must not be output a second time.
+  // 0.3 / 0.1 rounds to 2.9999999999999996, so the first grid point after t0 = 0.3 is computed
+  // as 3 * 0.1 = 0.30000000000000004; it must not be output a second time.
   std::vector<double> times;
+  auto record = [&](double t, const Eigen::VectorXd&) { times.push_back(t); };
   DormandPrince54 dp(1e-8, 1e-8);
   Eigen::VectorXd x = Eigen::VectorXd::Ones(1);
-  ASSERT_EQ(dp.integrate(decay, 0.3, x, 0.6, [&](double t, const Eigen::VectorXd&) { times.push_back(t); },
-                         0.1),
-            StepStatus::ok);
+  ASSERT_EQ(dp.integrate(decay, 0.3, x, 0.6, record, 0.1), StepStatus::ok);
   ASSERT_EQ(times.size(), 4u);
   EXPECT_EQ(times.front(), 0.3);
   EXPECT_NEAR(times[1], 0.4, 1e-15);
   EXPECT_NEAR(times[2], 0.5, 1e-15);
   EXPECT_EQ(times.back(), 0.6);
+
+  // 3 * 0.3 rounds to 0.8999999999999999, just below t1 = 0.9.
+  times.clear();
+  x.setOnes();
+  ASSERT_EQ(dp.integrate(decay, 0, x, 0.9, record, 0.3), StepStatus::ok);
+  ASSERT_EQ(times.size(), 4u);
+  EXPECT_EQ(times.back(), 0.9);
 }
 
 TEST(DormandPrince, UnrecoverableRhsFailureStopsBeforeIt) {
@@ -330,15 +378,13 @@ TEST(DormandPrince, UnrecoverableRhsFailureStopsBeforeIt) {
   };
   double last_output = -1;
   int outputs = 0;
+  auto record = [&](double t, const Eigen::VectorXd&) {
+    last_output = t;
+    ++outputs;
+  };
   DormandPrince54 dp(1e-8, 1e-8);
   Eigen::VectorXd x = Eigen::VectorXd::Ones(1);
-  ASSERT_EQ(dp.integrate(f, 0, x, 1, 
-                          [&](double t, const Eigen::VectorXd&) {
-                            last_output = t;
-                            ++outputs;
-                          },
-                          0.1),
-            StepStatus::rhs_failed);
+  ASSERT_EQ(dp.integrate(f, 0, x, 1, record, 0.1), StepStatus::rhs_failed);
   // Every stage of an accepted step lies at or before its end, so t_curr <= 0.5; the failed
   // attempt started at t_curr with at most 5 times the last step and reached past 0.5.
   EXPECT_LE(dp.t_curr(), 0.5);
@@ -380,6 +426,14 @@ TEST(DormandPrince, RecoverableRhsFailureIsRetriedSmaller) {
   EXPECT_EQ(t, 0.5);
   EXPECT_EQ(dp2.rejected_steps(), 10);
   EXPECT_EQ(dp2.rhs_evaluations(), 1 + 11);  // f(t0), then the first stage of 11 attempts
+
+  // A failure at the starting point itself cannot be cured by a smaller step.
+  DormandPrince54 dp3(1e-10, 1e-10);
+  t = 0.7;
+  h = 0.1;
+  EXPECT_EQ(dp3.step(broken, t, y, h, 1), StepStatus::rhs_failed);
+  EXPECT_EQ(t, 0.7);
+  EXPECT_EQ(dp3.rhs_evaluations(), 1);
 }
 
 TEST(DormandPrince, FiniteTimeBlowUpGivesStepTooSmall) {

@@ -198,3 +198,55 @@ TEST(SimulateCommand, CompiledOnTheFlyEqualsTheInProcessSolver) {
 }
 
 }  // namespace
+
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "load_model.hpp"
+#include "pipeline.hpp"
+#include "scenario.hpp"
+#include "solve.hpp"
+
+namespace {
+
+TEST(ScenarioInputs, RoadRatesAreDerivedSymbolically) {
+  using namespace eomc::testing;
+  eomc::Model model = eomc::load_model(source_path("models/tractor.toml"));
+  eomc::Scenario sc = eomc::load_scenario(source_path("models/tractor/bump.toml"), model);
+  auto d = eomc::derive_model(model);
+  eomc::CompiledInputs in = eomc::compile_inputs(sc, *d.symbols);
+  ASSERT_EQ(in.programs.size(), 39u);
+  const size_t y33 = 8, y33_dot = 18 + 8;
+  // d/dt(-0.416 sin(4.61 t)) = -1.91776 cos(4.61 t): the thesis prints -1.914 (eq 156) and
+  // uses -1.918 (DERIV); 0.416 x 4.61 = 1.91776.
+  EXPECT_NEAR(in.programs[y33_dot](0.0), -1.91776, 1e-12);
+  EXPECT_NEAR(in.programs[y33_dot](0.3), -1.91776 * std::cos(4.61 * 0.3), 1e-12);
+  EXPECT_NEAR(in.programs[y33](0.3), -0.416 * std::sin(4.61 * 0.3), 1e-12);
+  EXPECT_EQ(in.programs[y33](0.7), 0.0);  // after the bump (t > 0.6815)
+  EXPECT_EQ(in.programs[y33_dot](0.7), 0.0);
+  EXPECT_EQ(in.breakpoints, (std::vector<double>{0.0, 0.6815}));
+}
+
+TEST(ScenarioInputs, ConstantLoadResponseMatchesTheClosedForm) {
+  using namespace eomc::testing;
+  eomc::SimulateRequest req;
+  req.model_path = data_path("models/bar_on_two_springs.toml");
+  req.scenario_path = data_path("models/bar_load_step.toml");
+  std::ostringstream err;
+  auto runs = eomc::run_scenario(req, err);
+  ASSERT_EQ(runs.size(), 1u);
+  // x(t) = A^-1 (e^{At} - I) B u for x(0) = 0 and a constant input u.
+  auto d = eomc::derive_model_file(req.model_path);
+  Eigen::MatrixXd G = eomc::to_eigen(d.solved.G);
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(4, 4);
+  A.topRightCorner(2, 2).setIdentity();
+  A.bottomRows(2) = G.leftCols(4);
+  Eigen::VectorXd Bu = Eigen::VectorXd::Zero(4);
+  Bu.tail(2) = G.col(4) * 2500.0;
+  for (const auto& row : runs[0].rows) {
+    Eigen::VectorXd x = A.inverse() * ((A * row[0]).exp() - Eigen::MatrixXd::Identity(4, 4)) * Bu;
+    EXPECT_NEAR(row[1], x[0], 1e-12) << "t = " << row[0];
+    EXPECT_NEAR(row[2], x[1], 1e-12) << "t = " << row[0];
+  }
+}
+
+}  // namespace

@@ -8,7 +8,7 @@ namespace eomc::rt {
 
 namespace {
 
-// Nodes and coupling coefficients of RK5(4)7M (Dormand & Prince 1980, Table 2).
+// Nodes and coupling coefficients of RK5(4)7M (Dormand & Prince 1980).
 constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
 constexpr double a21 = 1.0 / 5;
 constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
@@ -116,6 +116,7 @@ StepStatus DormandPrince54::step(const Rhs& f, double& t, Eigen::VectorXd& x, do
   int rhs_retries = 0;
   for (;;) {
     // Take the rest of the interval when it is at most 1% more than h, so no sliver is left.
+    // Every retry shrinks h by 0.9 or more (0.9 * 1.01 < 1), so a retry is never clipped back up.
     const bool last = 1.01 * h >= std::abs(span);
     if (last) h = std::abs(span);
     const double hs = dir * h;

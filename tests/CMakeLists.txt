@@ -18,5 +18,5 @@ target_link_libraries(eomc_tests PRIVATE eomc_generator eomc_runtime eomc_model_
 target_compile_definitions(eomc_tests PRIVATE
   EOMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   EOMC_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-gtest_discover_tests(eomc_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(eomc_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 add_subdirectory(bench)

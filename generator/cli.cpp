@@ -16,6 +16,7 @@
 #include "pipeline.hpp"
 #include "print_equations.hpp"
 #include "emit_cpp.hpp"
+#include "modes_command.hpp"
 #include "simulate_command.hpp"
 #include "symbols.hpp"
 
@@ -147,6 +148,16 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   simulate->add_flag("--skip-check", sim.skip_check, "do not compare the two routes first");
   simulate->add_flag("--compile", sim.compile, "integrate the emitted C++ solver, compiled on the fly and cached by content hash");
 
+  ModesRequest modes_req;
+  std::vector<std::string> modes_sets;
+  CLI::App* modes = app.add_subcommand("modes", "natural frequencies, damping ratios, mode shapes and energy shares");
+  modes->add_option("model", modes_req.model_path, "model file (TOML)")->required();
+  modes->add_option("scenario", modes_req.scenario_path, "scenario file: one analysis per case (optional)");
+  modes->add_option("-o,--output", modes_req.output_dir, "also write modes*.csv and modes*.json into this directory");
+  modes->add_option("--set", modes_sets, "override a parameter: NAME=VALUE (repeatable)");
+  modes->add_option("--zero-tolerance", modes_req.zero_tolerance, "zero modes: |w^2| <= tolerance x max |w^2| (default 1e-10)");
+  modes->add_flag("--skip-check", modes_req.skip_check, "do not compare the two routes first");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -168,6 +179,10 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
       int changed = write_if_changed(emit_dir, emit_model(d, o.model_path, bytes.str()));
       out << fmt::format("eomc emit: {} -> {} ({} file(s) changed)\n", o.model_path, emit_dir, changed);
       return exit_ok;
+    }
+    if (modes->parsed()) {
+      modes_req.overrides = parse_overrides(modes_sets);
+      return modes_command(modes_req, out, err);
     }
     if (simulate->parsed()) {
       sim.overrides = parse_overrides(sim_sets);

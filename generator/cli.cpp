@@ -88,6 +88,8 @@ std::string render_print(const Options& o, std::ostream& err) {
   Derivation d = derive_model_file(o.model_path, parse_overrides(o.sets));
   require_identical_routes(d, o, err);
   if (o.forces) {
+    if (!d.newton.full_system)
+      throw unsupported({d.model->file, 0, 0}, "--forces for a model with massless coordinates or springs without points");
     SolvedInteractions z = solve_interactions(*d.symbols, d.newton.interactions, d.symbols->parameter_values());
     GiNaC::matrix rows(z.n_interactions, z.Z.cols());
     for (unsigned i = 0; i < z.n_interactions; ++i)

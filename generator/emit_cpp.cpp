@@ -181,6 +181,8 @@ std::string state_or_input(size_t col, size_t n2) {
 std::vector<EmittedFile> emit_model(const Derivation& d, const std::string& banner_path, const std::string& model_bytes) {
   const Model& m = *d.model;
   const SymbolTable& s = *d.symbols;
+  if (!d.newton.full_system)
+    throw unsupported({m.file, 0, 0}, "emitting a model with massless coordinates or springs without points");
   require_identifier(m.name, "model name", {m.file, 0, 0});
   for (const auto& p : m.parameters) require_identifier(p.name, "parameter name", p.loc);
   for (const auto& p : m.derived) require_identifier(p.name, "derived parameter name", p.loc);

@@ -62,6 +62,14 @@ Kinematics::Kinematics(const SymbolTable& symbols) {
       std::string wr = fmt::format("{} rotation about {}", who, axis_name(i));
       bm.rotation[i] = symbols.parse(b.rotation[i], scope_parameters | scope_coordinates, wr);
       require_linear_form(bm.rotation[i], symbols.coordinates(), b.rotation[i].loc, wr);
+      for (size_t c = 0; c < m.coordinates.size(); ++c) {
+        if (!m.coordinates[c].massless) continue;
+        for (const auto* part : {&bm.translation[i], &bm.rotation[i]})
+          if (part->has(symbols.x(c)))
+            throw ModelError(part == &bm.translation[i] ? b.translation[i].loc : b.rotation[i].loc,
+                             fmt::format("massless coordinate '{}' appears in the motion of {}: a massless coordinate carries no inertia",
+                                         m.coordinates[c].name, who));
+      }
     }
     for (const Point& p : b.points) {
       Vec3 r;

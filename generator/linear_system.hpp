@@ -39,7 +39,8 @@ inline LinearSystem zero_system(std::string route, std::vector<std::string> coor
 // The system at numeric parameter values, solved for the accelerations:
 // q'' = G [q; q'; y; y'; F], with G = M^-1 [-K, -C, B_y, B_ydot, B_F]. Exact rationals.
 struct SolvedSystem {
-  std::vector<std::string> coordinates, road_inputs, load_inputs;
+  std::vector<std::string> coordinates, road_inputs, load_inputs;  // dynamic coordinates only
+  std::vector<std::string> condensed;                              // massless coordinates eliminated
   GiNaC::matrix M, C, K, B_road, B_road_rate, B_load;  // numeric
   GiNaC::matrix G;
   // Column blocks of G.

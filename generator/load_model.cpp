@@ -168,7 +168,6 @@ class ModelBuilder {
           auto b = ml->as_boolean();
           if (!b) r_.fail(r_.loc(*ml), where + ": 'massless' must be true or false");
           c.massless = b->get();
-          if (c.massless) throw unsupported(r_.loc(*ml), fmt::format("massless coordinate '{}'", c.name));
         }
       } else {
         r_.fail(r_.loc(*v), where + " must be a description string or a table");
@@ -287,15 +286,23 @@ class ModelBuilder {
   Spring read_spring(const toml::table& t, const std::string& where, const SourceLoc& at) {
     r_.only_keys(t, {"name", "kind", "ends", "direction", "stiffness", "damping", "input", "deflection"}, where);
     Spring s;
-    const toml::node& ends = r_.need(t, "ends", where, at);
-    const toml::array* ea = ends.as_array();
-    if (!ea || ea->size() != 2) r_.fail(r_.loc(ends), where + ": 'ends' must be an array of two points");
-    for (size_t i = 0; i < 2; ++i) {
-      s.ends[i] = r_.point_ref_of(*ea->get(i), where + " end");
-      check_point(s.ends[i], where);
+    // Without ends the spring acts on its explicit deflection only (e.g. between massless
+    // nodes); both routes then share that description.
+    if (const toml::node* ends = t.get("ends")) {
+      const toml::array* ea = ends->as_array();
+      if (!ea || ea->size() != 2) r_.fail(r_.loc(*ends), where + ": 'ends' must be an array of two points");
+      for (size_t i = 0; i < 2; ++i) {
+        s.ends[i] = r_.point_ref_of(*ea->get(i), where + " end");
+        check_point(s.ends[i], where);
+      }
+      if (s.ends[0].is_ground() && s.ends[1].is_ground()) r_.fail(r_.loc(*ends), where + ": both ends are ground");
+      s.has_ends = true;
+    } else if (!t.get("deflection")) {
+      r_.fail(at, where + ": needs 'ends', or an explicit 'deflection'");
+    } else {
+      s.ends[0].body = s.ends[1].body = "ground";
     }
-    if (s.ends[0].is_ground() && s.ends[1].is_ground()) r_.fail(r_.loc(ends), where + ": both ends are ground");
-    s.direction = r_.axis_of(r_.need(t, "direction", where, at), where + " direction");
+    if (s.has_ends || t.get("direction")) s.direction = r_.axis_of(r_.need(t, "direction", where, at), where + " direction");
     s.stiffness = r_.expr_of(r_.need(t, "stiffness", where, at), where + " stiffness");
     s.damping = r_.opt_expr(t, "damping", where);
     s.deflection = r_.opt_expr(t, "deflection", where);
@@ -307,7 +314,7 @@ class ModelBuilder {
       if (!def) r_.fail(s.input_loc, fmt::format("{}: unknown input '{}'", where, *s.input));
       if (def->kind != InputKind::road)
         r_.fail(s.input_loc, fmt::format("{}: input '{}' is a load; a spring end moves with a road input", where, *s.input));
-      if (!s.ends[0].is_ground() && !s.ends[1].is_ground())
+      if (s.has_ends && !s.ends[0].is_ground() && !s.ends[1].is_ground())
         r_.fail(s.input_loc, fmt::format("{}: a road input needs a ground end", where));
     }
     return s;

@@ -92,7 +92,8 @@ struct Axis {
 // Linear spring-damper along a global axis. Elongation = u(second end) - u(first end) along the
 // axis, minus the road input that moves a ground end.
 struct Spring {
-  std::array<PointRef, 2> ends;
+  std::array<PointRef, 2> ends;  // both "ground" when has_ends is false
+  bool has_ends = false;         // false: acts on its explicit deflection only
   Axis direction;
   ExprText stiffness;
   std::optional<ExprText> damping;

@@ -47,6 +47,7 @@ class Builder {
   NewtonEulerResult build() {
     const Model& m = sym_.model();
     for (const Body& b : m.bodies) loads_[b.name];
+    for (const auto& c : m.coordinates) out_.full_system = out_.full_system && !c.massless;
     for (const Element& e : m.elements) {
       if (auto s = std::get_if<Spring>(&e.kind)) spring(e, *s);
       else if (auto b = std::get_if<Beam>(&e.kind)) beam(e, *b);
@@ -56,7 +57,7 @@ class Builder {
     for (const Load& l : m.loads) load(l);
     guides();
     bodies();
-    assemble_interaction_system();
+    if (out_.full_system) assemble_interaction_system();
     out_.system = sum_parts();
     return std::move(out_);
   }
@@ -137,6 +138,18 @@ class Builder {
 
   void spring(const Element& e, const Spring& s) {
     std::string who = fmt::format("element '{}'", e.name);
+    if (!s.has_ends) {
+      // No points: the spring acts on its written deflection, shared with the Lagrange route.
+      out_.full_system = false;
+      ex elong = sym_.parse(*s.deflection, scope_parameters | scope_coordinates, who + " deflection") + input_motion(s);
+      ex k = sym_.parse(s.stiffness, scope_parameters, who + " stiffness");
+      ex c = s.damping ? sym_.parse(*s.damping, scope_parameters, who + " damping") : ex(0);
+      ex law = -k * elong - c * sym_.rate_of(elong);
+      std::vector<ex> Q(n_, 0);
+      for (size_t i = 0; i < n_; ++i) Q[i] = law * linear_coefficient(elong, sym_.x(i));
+      add_part("element", e.name, Q);
+      return;
+    }
     Vec3 d = axis_vector(s.direction);
     ex elong = dot(kin_.displacement(s.ends[1]), d) - dot(kin_.displacement(s.ends[0]), d) + input_motion(s);
     ex k = sym_.parse(s.stiffness, scope_parameters, who + " stiffness");

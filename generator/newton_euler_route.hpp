@@ -48,6 +48,10 @@ struct NewtonEulerResult {
   LinearSystem system;
   std::vector<RoutePart> parts;
   std::vector<WorkingReaction> working_reactions;
+  // The thesis-style system of interaction forces; formed only when every element acts at
+  // points on bodies and no coordinate is massless (full_system), otherwise the route is the
+  // projection alone.
+  bool full_system = true;
   InteractionSystem interactions;
   // Per body, in model order, its six balances "sum of forces - m a = 0" (X, Y, Z) and
   // "sum of moments about G - J alpha = 0" (X, Y, Z), in interaction and acceleration symbols.

@@ -14,8 +14,12 @@ Derivation derive_model(Model model, const std::map<std::string, GiNaC::numeric>
   d.energies = lagrange_energies(*d.symbols, *d.kinematics);
   d.lagrange = lagrange_equations(*d.symbols, d.energies);
   std::vector<SourceLoc> locs;
-  for (const auto& c : d.model->coordinates) locs.push_back(c.loc);
-  d.solved = solve_accelerations(d.lagrange, d.symbols->parameter_values(), SourceLoc{d.model->file, 0, 0}, locs);
+  std::vector<bool> massless;
+  for (const auto& c : d.model->coordinates) {
+    locs.push_back(c.loc);
+    massless.push_back(c.massless);
+  }
+  d.solved = solve_accelerations(d.lagrange, d.symbols->parameter_values(), SourceLoc{d.model->file, 0, 0}, locs, massless);
   d.newton = derive_newton_euler(*d.symbols, *d.kinematics);
   return d;
 }

@@ -52,7 +52,7 @@ std::map<std::string, std::vector<std::string>> geometry_mismatches(const Symbol
   const unsigned motion = scope_parameters | scope_coordinates;
   for (const Element& e : m.elements) {
     if (auto s = std::get_if<Spring>(&e.kind)) {
-      if (!s->deflection) continue;
+      if (!s->deflection || !s->has_ends) continue;
       Vec3 d = axis_vector(s->direction);
       ex geo = dot(kin.displacement(s->ends[1]), d) - dot(kin.displacement(s->ends[0]), d);
       ex diff = sym.without_derived(sym.parse(*s->deflection, motion, "deflection") - geo).expand();
@@ -230,10 +230,18 @@ CheckReport check_routes(const SymbolTable& symbols, const Kinematics& kin, cons
   }
 
   // G at random rational points: M^-1 [...] against Gauss-Jordan of the interaction system.
+  std::vector<bool> massless;
+  for (const auto& c : symbols.model().coordinates) massless.push_back(c.massless);
+  rep.full_system = newton.full_system;
   for (int p = 0; p < points; ++p) {
     GiNaC::exmap values = random_parameter_point(symbols, p);
-    SolvedSystem gl = solve_accelerations(lagrange, values, {symbols.model().file, 0, 0});
-    SolvedInteractions gn = solve_interactions(symbols, newton.interactions, values);
+    SolvedSystem gl = solve_accelerations(lagrange, values, {symbols.model().file, 0, 0}, {}, massless);
+    // The whole interaction system by Gauss-Jordan where it exists; else the projected system.
+    GiNaC::matrix gn_G = newton.full_system ? solve_interactions(symbols, newton.interactions, values).G
+                                            : solve_accelerations(newton.system, values, {symbols.model().file, 0, 0}, {}, massless).G;
+    struct {
+      GiNaC::matrix G;
+    } gn{gn_G};
     ++rep.points;
     for (unsigned i = 0; i < gl.G.rows(); ++i)
       for (unsigned j = 0; j < gl.G.cols(); ++j) {
@@ -249,7 +257,8 @@ CheckReport check_routes(const SymbolTable& symbols, const Kinematics& kin, cons
 std::string format_check_report(const Model& model, const CheckReport& r) {
   std::string out = fmt::format("eomc check {}: {} coordinates, {} interaction forces and moments\n", model.file, r.coordinates, r.interactions);
   out += fmt::format("  symbolic: {} entries of M, C, K, B_y, B_ydot, B_F compared as rational functions of the parameters\n", r.entries_compared);
-  out += fmt::format("  numeric:  G compared exactly at {} random rational parameter points ({} entries)\n", r.points, r.g_entries_compared);
+  out += fmt::format("  numeric:  G compared exactly at {} random rational parameter points ({} entries){}\n", r.points, r.g_entries_compared,
+                     r.full_system ? "" : "; the Newton-Euler G is the projected system's (massless coordinates or springs without points: no interaction-force system)");
   if (r.identical()) {
     out += "  result:   identical: the Lagrange and Newton-Euler routes give the same equations of motion\n";
     if (!r.geometry.empty()) internal_bug("geometry mismatch without a difference");

@@ -24,6 +24,7 @@ struct CheckReport {
   size_t points = 0;             // random rational parameter points at which G was compared
   size_t g_entries_compared = 0;
   size_t coordinates = 0, interactions = 0;
+  bool full_system = true;  // G of the Newton-Euler route from its whole interaction system
   std::vector<EntryDifference> differences;
   std::vector<WorkingReaction> working_reactions;
   std::vector<std::string> geometry;      // explicit deflections that differ from the points' motion

@@ -117,6 +117,8 @@ std::vector<CaseRun> run_scenario(const SimulateRequest& req, std::ostream& err)
       if (it != s.coordinates.end()) {
         outs.push_back({static_cast<int>(it - s.coordinates.begin()), {}});
       } else {
+        if (!d.newton.full_system)
+          throw unsupported(sc.loc, fmt::format("output '{}': interaction forces of a model with massless coordinates", name));
         if (!forces) forces = solve_interactions(*d.symbols, d.newton.interactions, d.symbols->parameter_values());
         auto f = std::find(forces->unknowns.begin(), forces->unknowns.begin() + static_cast<long>(forces->n_interactions), name);
         if (f == forces->unknowns.begin() + static_cast<long>(forces->n_interactions))

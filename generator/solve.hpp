@@ -13,8 +13,12 @@ namespace eomc {
 // in exact rational arithmetic. A singular M is a model error naming the coordinates that
 // carry no inertia.
 // `coordinate_locs` (model order) place the diagnostic at the first coordinate without inertia.
+// Massless coordinates (`massless[i]`) are condensed statically first (thesis of the shuttle
+// report, eqs 25-29): K_red = K_dd - K_dc K_cc^-1 K_cd and likewise for the inputs; the solved
+// system then has the dynamic coordinates only. A massless coordinate that carries damping, or
+// a singular K_cc, is a model error naming the coordinates.
 SolvedSystem solve_accelerations(const LinearSystem& sys, const GiNaC::exmap& values, const SourceLoc& model_loc,
-                                 const std::vector<SourceLoc>& coordinate_locs = {});
+                                 const std::vector<SourceLoc>& coordinate_locs = {}, const std::vector<bool>& massless = {});
 
 // An exact numeric GiNaC value as a double, and a numeric matrix as an Eigen one.
 double to_double(const GiNaC::ex& e);

@@ -80,7 +80,7 @@ const BadInput cases[] = {
     {"unknown_point", "ends = [\"wheel.top\", \"body.seat\"]", "ends = [\"wheel.hub\", \"body.seat\"]", "wheel.hub", 0, "body 'wheel' has no point 'hub'", eomc::exit_model_error},
     {"singular_mass", "zu = \"unsprung mass displacement, up\"", "zu = \"unsprung mass displacement, up\"\nzq = \"a coordinate no body moves with\"", "zq =", 0, "the mass matrix is singular: coordinate(s) zq carry no mass", eomc::exit_model_error},
     {"written_rate", "stiffness = \"kt\"", "stiffness = \"kt\"\ndeflection = \"zu + zu_dot\"", "zu + zu_dot", 5, "'zu_dot' in element 'tyre' deflection: rates are derived by eomc", eomc::exit_model_error},
-    {"massless_unsupported", "zu = \"unsprung mass displacement, up\"", "zu = { description = \"unsprung\", massless = true }", "true", 0, "massless coordinate 'zu' is not supported yet", eomc::exit_unsupported},
+    {"massless_in_a_body", "zu = \"unsprung mass displacement, up\"", "zu = { description = \"unsprung\", massless = true }", "\"zu\"]", 1, "massless coordinate 'zu' appears in the motion of body 'wheel'", eomc::exit_model_error},
 };
 
 INSTANTIATE_TEST_SUITE_P(QuarterCarMutations, BadInputTest, ::testing::ValuesIn(cases),

@@ -114,3 +114,48 @@ TEST(ModesCommand, WritesTablesCsvAndJsonPerCase) {
 }
 
 }  // namespace
+
+namespace {
+
+using namespace eomc::testing;
+
+TEST(MasslessCoordinates, StaticCondensationGivesTheSeriesStiffness) {
+  auto d = eomc::derive_model_file(data_path("models/series_springs.toml"));
+  ASSERT_EQ(d.solved.coordinates, std::vector<std::string>{"x"});
+  ASSERT_EQ(d.solved.condensed, std::vector<std::string>{"u"});
+  // k_eq = k1 k2 / (k1 + k2) = 3000 * 6000 / 9000 = 2000; x'' = -(2000 x + 20 x' - F) / 5.
+  EXPECT_TRUE(same(d.solved.K(0, 0), 2000));
+  EXPECT_TRUE(same(d.solved.G(0, d.solved.col_x(0)), -400));
+  EXPECT_TRUE(same(d.solved.G(0, d.solved.col_v(0)), -4));
+  EXPECT_TRUE(same(d.solved.G(0, d.solved.col_load(0)), GiNaC::numeric(1, 5)));
+  auto r = eomc::analyse_modes(d, 1e-10);
+  ASSERT_EQ(r.modes.undamped.size(), 1u);
+  EXPECT_NEAR(r.modes.undamped[0].eigenvalue, 400.0, 1e-9);
+  // Both routes, uncondensed, are identical.
+  EXPECT_TRUE(eomc::check(d).identical());
+}
+
+TEST(MasslessCoordinates, DampingOnAMasslessCoordinateIsAnError) {
+  std::string text = read_file(data_path("models/series_springs.toml"));
+  const std::string lower = "deflection = \"u\"\nstiffness = \"k1\"";
+  text.replace(text.find(lower), lower.size(), lower + "\ndamping = \"c\"");
+  auto dir = scratch_dir("massless-damped");
+  CliResult r = run({"print", write_file(dir / "m.toml", text)});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("massless coordinate 'u' carries damping"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("m.toml:15:1: error"), std::string::npos) << r.err;  // the line of u
+}
+
+TEST(MasslessCoordinates, AnUnheldMasslessCoordinateIsAnError) {
+  std::string text = read_file(data_path("models/series_springs.toml"));
+  // Neither spring reaches u any more.
+  const std::string lower = "deflection = \"u\"", upper = "deflection = \"x - u\"";
+  text.replace(text.find(lower), lower.size(), "deflection = \"x\"");
+  text.replace(text.find(upper), upper.size(), "deflection = \"x\"");
+  auto dir = scratch_dir("massless-free");
+  CliResult r = run({"print", write_file(dir / "m.toml", text)});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("the stiffness among the massless coordinates u is singular"), std::string::npos) << r.err;
+}
+
+}  // namespace

@@ -3,6 +3,7 @@ add_library(eomc_generator STATIC
   model_error.cpp
   load_model.cpp
   symbols.cpp
+  special_functions.cpp
   linear_form.cpp
   kinematics.cpp
   lagrange_route.cpp

@@ -149,6 +149,8 @@ class CppPrinter {
     if (is_a<function>(e)) {
       static const std::set<std::string> known = {"sin", "cos", "tan", "exp", "log", "sqrt", "sinh", "cosh", "tanh", "abs"};
       std::string name = ex_to<function>(e).get_name();
+      if ((name == "besselI0" || name == "besselI1") && e.nops() == 1)
+        return fmt::format("std::cyl_bessel_i({}, {})", name == "besselI0" ? "0.0" : "1.0", child(e.op(0), share));
       if (!known.count(name) || e.nops() != 1) internal_bug("emitter: function " + name);
       return fmt::format("std::{}({})", name == "abs" ? "fabs" : name, child(e.op(0), share));
     }

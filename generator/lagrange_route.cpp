@@ -140,6 +140,18 @@ struct EnergyBuilder {
     }
   }
 
+  void beam2(const Element& e, const Beam2& b) {
+    EnergyPart& part = begin("element", e.name, e.loc);
+    std::string who = fmt::format("element '{}'", e.name);
+    GiNaC::matrix d(4, 1);
+    for (int i = 0; i < 4; ++i) {
+      d(i, 0) = sym.parse(b.dofs[i], scope_parameters | scope_coordinates, fmt::format("{} dofs[{}]", who, i));
+      require_linear_form(d(i, 0), sym.coordinates(), b.dofs[i].loc, fmt::format("{} dofs[{}]", who, i));
+    }
+    GiNaC::matrix K = beam2_stiffness(sym, b, who);
+    part.V += GiNaC::numeric(1, 2) * (d.transpose().mul(K).mul(d))(0, 0);
+  }
+
   void loads() {
     for (const Load& l : sym.model().loads) {
       EnergyPart& part = begin("load", l.name, l.loc);
@@ -160,6 +172,18 @@ struct EnergyBuilder {
 
 }  // namespace
 
+GiNaC::matrix beam2_stiffness(const SymbolTable& sym, const Beam2& b, const std::string& who) {
+  ex L = sym.parse(b.length, scope_parameters, who + " length");
+  ex EI = sym.parse(b.EI, scope_parameters, who + " EI");
+  ex beta = b.shear ? sym.parse(*b.shear, scope_parameters, who + " shear") : ex(0);
+  ex N = 1 + 4 * beta, A = 1 + beta, B = 1 - 2 * beta;
+  GiNaC::matrix K{{12, -6 * L, -12, -6 * L},
+                  {-6 * L, 4 * A * L * L, 6 * L, 2 * B * L * L},
+                  {-12, 6 * L, 12, 6 * L},
+                  {-6 * L, 2 * B * L * L, 6 * L, 4 * A * L * L}};
+  return K.mul_scalar(EI / (GiNaC::pow(L, 3) * N));
+}
+
 Energies lagrange_energies(const SymbolTable& symbols, const Kinematics& kin) {
   EnergyBuilder b{symbols, kin};
   b.kinetic();
@@ -167,6 +191,7 @@ Energies lagrange_energies(const SymbolTable& symbols, const Kinematics& kin) {
     if (auto s = std::get_if<Spring>(&e.kind)) b.spring(e, *s);
     else if (auto be = std::get_if<Beam>(&e.kind)) b.beam(e, *be);
     else if (auto t = std::get_if<Torsion>(&e.kind)) b.torsion(e, *t);
+    else if (auto b2 = std::get_if<Beam2>(&e.kind)) b.beam2(e, *b2);
   }
   b.loads();
   Energies& en = b.out;

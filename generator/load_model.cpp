@@ -278,7 +278,8 @@ class ModelBuilder {
       if (kind == "spring") e.kind = read_spring(t, where, e.loc);
       else if (kind == "beam") e.kind = read_beam(t, where, e.loc);
       else if (kind == "torsion") e.kind = read_torsion(t, where, e.loc);
-      else r_.fail(r_.loc(*t.get("kind")), fmt::format("{}: unknown kind '{}' (spring, beam, torsion)", where, kind));
+      else if (kind == "beam2") e.kind = read_beam2(t, where, e.loc);
+      else r_.fail(r_.loc(*t.get("kind")), fmt::format("{}: unknown kind '{}' (spring, beam, torsion, beam2)", where, kind));
       m_.elements.push_back(std::move(e));
     }
   }
@@ -336,6 +337,19 @@ class ModelBuilder {
     b.JG = r_.opt_expr(t, "JG", where);
     if (const toml::node* d = t.get("tip_displacement")) b.tip_displacement = r_.vec3_of(*d, where + " tip_displacement");
     if (const toml::node* d = t.get("tip_rotation")) b.tip_rotation = r_.vec3_of(*d, where + " tip_rotation");
+    return b;
+  }
+
+  Beam2 read_beam2(const toml::table& t, const std::string& where, const SourceLoc& at) {
+    r_.only_keys(t, {"name", "kind", "dofs", "length", "EI", "shear"}, where);
+    Beam2 b;
+    const toml::node& dofs = r_.need(t, "dofs", where, at);
+    const toml::array* a = dofs.as_array();
+    if (!a || a->size() != 4) r_.fail(r_.loc(dofs), where + ": 'dofs' must be [x_i, phi_i, x_j, phi_j]");
+    for (size_t i = 0; i < 4; ++i) b.dofs[i] = r_.expr_of(*a->get(i), fmt::format("{} dofs[{}]", where, i));
+    b.length = r_.expr_of(r_.need(t, "length", where, at), where + " length");
+    b.EI = r_.expr_of(r_.need(t, "EI", where, at), where + " EI");
+    b.shear = r_.opt_expr(t, "shear", where);
     return b;
   }
 

@@ -126,9 +126,20 @@ struct Torsion {
   std::optional<Axis> axis;
 };
 
+// Two-node beam on explicit end degrees of freedom [x_i, phi_i, x_j, phi_j] (lateral
+// deflections and rotations, with the shuttle report's convention dx/ds = -phi), with the
+// shear correction of its Appendix A: beta = shear parameter, N = 1 + 4 beta, A = 1 + beta,
+// B = 1 - 2 beta; K = EI/(L^3 N) [[12, -6L, -12, -6L], [-6L, 4AL^2, 6L, 2BL^2],
+// [-12, 6L, 12, 6L], [-6L, 2BL^2, 6L, 4AL^2]]. beta = 0 is the Euler-Bernoulli beam.
+struct Beam2 {
+  std::array<ExprText, 4> dofs;
+  ExprText length, EI;
+  std::optional<ExprText> shear;  // beta
+};
+
 struct Element {
   std::string name;
-  std::variant<Spring, Beam, Torsion> kind;
+  std::variant<Spring, Beam, Torsion, Beam2> kind;
   SourceLoc loc;
 };
 

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "lagrange_route.hpp"
 #include "linear_form.hpp"
 #include "model_error.hpp"
 
@@ -52,6 +53,7 @@ class Builder {
       if (auto s = std::get_if<Spring>(&e.kind)) spring(e, *s);
       else if (auto b = std::get_if<Beam>(&e.kind)) beam(e, *b);
       else if (auto t = std::get_if<Torsion>(&e.kind)) torsion(e, *t);
+      else if (auto b2 = std::get_if<Beam2>(&e.kind)) beam2(e, *b2);
     }
     for (const Connection& c : m.connections) connection(c);
     for (const Load& l : m.loads) load(l);
@@ -261,6 +263,19 @@ class Builder {
     if (A != "ground") loads_[A].couple(scale(-m, axis));
     std::vector<ex> Q = generalized(B, {0, 0, 0}, {0, 0, 0}, scale(law, axis));
     accumulate(Q, generalized(A, {0, 0, 0}, {0, 0, 0}, scale(-law, axis)));
+    add_part("element", e.name, Q);
+  }
+
+  // A beam on explicit end DOFs: its end forces as generalized forces -K d (shared description).
+  void beam2(const Element& e, const Beam2& b) {
+    std::string who = fmt::format("element '{}'", e.name);
+    out_.full_system = false;
+    GiNaC::matrix d(4, 1);
+    for (int i = 0; i < 4; ++i) d(i, 0) = sym_.parse(b.dofs[i], scope_parameters | scope_coordinates, fmt::format("{} dofs[{}]", who, i));
+    GiNaC::matrix f = beam2_stiffness(sym_, b, who).mul(d).mul_scalar(-1);
+    std::vector<ex> Q(n_, 0);
+    for (size_t r = 0; r < n_; ++r)
+      for (int i = 0; i < 4; ++i) Q[r] += f(i, 0) * linear_coefficient(d(i, 0), sym_.x(r));
     add_part("element", e.name, Q);
   }
 

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "model_error.hpp"
+#include "special_functions.hpp"
 
 namespace eomc {
 
@@ -58,6 +59,7 @@ std::string default_tex(const std::string& name) {
 }
 
 SymbolTable::SymbolTable(const Model& model, const std::map<std::string, GiNaC::numeric>& overrides) : model_(model) {
+  register_special_functions();
   for (const auto& [name, value] : overrides) {
     bool plain = std::any_of(model.parameters.begin(), model.parameters.end(), [&](const auto& p) { return p.name == name; });
     if (!plain)
@@ -193,7 +195,7 @@ std::string allowed_words(unsigned scope) {
 // Functions an expression may call (GiNaC's parser knows them).
 const std::set<std::string>& known_functions() {
   static const std::set<std::string> f = {"sin", "cos", "tan", "exp", "log", "sqrt", "pow", "abs",
-                                          "sinh", "cosh", "tanh", "asin", "acos", "atan"};
+                                          "sinh", "cosh", "tanh", "asin", "acos", "atan", "besselI0", "besselI1"};
   return f;
 }
 

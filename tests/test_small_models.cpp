@@ -1,8 +1,11 @@
 // Small models with hand-derived matrices: the Lagrange route must match them exactly.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "load_model.hpp"
 #include "pipeline.hpp"
+#include "solve.hpp"
 #include "test_helpers.hpp"
 
 namespace {
@@ -69,6 +72,43 @@ TEST(BarOnTwoSprings, MatchesHandDerivation) {
   expect_matrix(d.lagrange.K, {{k1 + k2, -k1 * a + k2 * b}, {-k1 * a + k2 * b, k1 * a * a + k2 * b * b}}, "K");
   // Virtual work of F at x = c: the point moves by z - c*th.
   expect_matrix(d.lagrange.B_load, {{1}, {-c}}, "B_F");
+}
+
+}  // namespace
+
+namespace {
+
+TEST(ShearBeam, TipComplianceHasTheShearTerm) {
+  auto d = eomc::derive_model_file(data_path("models/shear_beam_tip_mass.toml"));
+  const auto& s = *d.symbols;
+  ex EI = s.named("EI"), L = s.named("L"), beta = s.named("beta");
+  // Inverse of the tip block of the Appendix A stiffness: the deflection per unit tip force is
+  // L^3/(3 EI) (1 + beta) = L^3/(3EI) + L/(kappa G A), the Timoshenko cantilever.
+  GiNaC::matrix Kjj{{d.lagrange.K(0, 0), d.lagrange.K(0, 1)}, {d.lagrange.K(1, 0), d.lagrange.K(1, 1)}};
+  EXPECT_TRUE(same(Kjj.inverse()(0, 0), pow(L, 3) / (3 * EI) * (1 + beta)));
+  // With the report's dx/ds = -phi the coupling is +6EI/(L^2 N).
+  EXPECT_TRUE(same(d.lagrange.K(0, 1), 6 * EI / (pow(L, 2) * (1 + 4 * beta))));
+  EXPECT_TRUE(eomc::check(d).identical());
+}
+
+TEST(SpecialFunctions, BesselFunctionsInDerivedParameters) {
+  auto d = eomc::derive_model_file(data_path("models/shear_beam_tip_mass.toml"));
+  auto values = d.symbols->parameter_values();
+  // r = I1(x)/(x I0(x)), x = pi R/(2h) = pi/3 (the vertical slosh model, eqs 1-6).
+  const double x = M_PI / 3;
+  double r = eomc::to_double(values.at(d.symbols->named("r")));
+  EXPECT_NEAR(r, std::cyl_bessel_i(1.0, x) / (x * std::cyl_bessel_i(0.0, x)), 1e-14);
+  // Independently, the power series I_n(x) = sum (x/2)^(2k+n) / (k! (k+n)!):
+  auto series = [](int n, double x) {
+    double sum = 0, term = std::pow(x / 2, n) / std::tgamma(n + 1.0);
+    for (int k = 0; k < 30; ++k) {
+      sum += term;
+      term *= (x / 2) * (x / 2) / ((k + 1.0) * (k + 1.0 + n));
+    }
+    return sum;
+  };
+  EXPECT_NEAR(r, series(1, x) / (x * series(0, x)), 1e-14);
+  EXPECT_NEAR(r, 0.44200283, 1e-8);
 }
 
 }  // namespace

@@ -248,8 +248,20 @@ class Builder {
 
   void torsion(const Element& e, const Torsion& t) {
     std::string who = fmt::format("element '{}'", e.name);
-    if (!t.bodies)
-      throw unsupported(e.loc, fmt::format("{} without 'bodies' and 'axis' in the Newton-Euler route", who));
+    if (!t.bodies) {
+      // Only the written twist is known (e.g. between a body and a massless joint): a shared
+      // generalized force, as for a spring without points.
+      out_.full_system = false;
+      ex twist = sym_.parse(*t.twist, scope_parameters | scope_coordinates, who + " twist");
+      ex k = t.stiffness ? sym_.parse(*t.stiffness, scope_parameters, who + " stiffness")
+                         : sym_.parse(*t.JG, scope_parameters, who + " JG") / sym_.parse(*t.length, scope_parameters, who + " length");
+      ex c = t.damping ? sym_.parse(*t.damping, scope_parameters, who + " damping") : ex(0);
+      ex law = -k * twist - c * sym_.rate_of(twist);
+      std::vector<ex> Q(n_, 0);
+      for (size_t i = 0; i < n_; ++i) Q[i] = law * linear_coefficient(twist, sym_.x(i));
+      add_part("element", e.name, Q);
+      return;
+    }
     Vec3 axis = axis_vector(*t.axis);
     const auto& [A, B] = *t.bodies;
     ex twist = dot(kin_.rotation(B), axis) - dot(kin_.rotation(A), axis);

@@ -26,6 +26,9 @@ namespace {
 
 // Writes a whole file via a temporary and a rename, so a failed run leaves no half file.
 void write_atomically(const std::string& path, const std::string& text) {
+  std::error_code dir_ec;
+  std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent, dir_ec);
   std::string tmp = path + ".eomc-tmp";
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);

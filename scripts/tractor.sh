@@ -7,6 +7,7 @@ scripts/setup.sh
 cmake -S . -B build >/dev/null
 cmake --build build -j"$(nproc)" --target eomc
 build/generator/eomc check models/tractor.toml
+mkdir -p out/tractor
 build/generator/eomc print models/tractor.toml -o out/tractor/equations.txt
 echo "equations of motion (Appendix C layout): out/tractor/equations.txt"
 build/generator/eomc simulate models/tractor.toml models/tractor/bump.toml -o out/tractor/bump

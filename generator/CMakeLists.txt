@@ -1,6 +1,7 @@
 # The generator: GiNaC side of eomc (model loading, symbolic routes, printing) and the eomc command.
 add_library(eomc_generator STATIC
   model_error.cpp
+  output_files.cpp
   load_model.cpp
   symbols.cpp
   special_functions.cpp

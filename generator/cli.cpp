@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "model_error.hpp"
+#include "output_files.hpp"
 #include "pipeline.hpp"
 #include "print_equations.hpp"
 #include "emit_cpp.hpp"
@@ -23,29 +24,6 @@
 namespace eomc {
 
 namespace {
-
-// Writes a whole file via a temporary and a rename, so a failed run leaves no half file.
-void write_atomically(const std::string& path, const std::string& text) {
-  std::error_code dir_ec;
-  std::filesystem::path parent = std::filesystem::path(path).parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent, dir_ec);
-  std::string tmp = path + ".eomc-tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw ModelError({path, 0, 0}, "cannot write the output file", exit_io_error);
-    f << text;
-    if (!f.flush()) {
-      std::remove(tmp.c_str());
-      throw ModelError({path, 0, 0}, "cannot write the output file", exit_io_error);
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw ModelError({path, 0, 0}, "cannot write the output file: " + ec.message(), exit_io_error);
-  }
-}
 
 // Parses "NAME=VALUE" parameter overrides; VALUE is an exact decimal.
 std::map<std::string, GiNaC::numeric> parse_overrides(const std::vector<std::string>& sets) {
@@ -200,7 +178,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     }
     std::string text = render_print(o, err);
     if (o.output.empty()) out << text << std::flush;
-    else write_atomically(o.output, text);
+    else write_file_atomically(o.output, text);
     return exit_ok;
   } catch (const ModelError& e) {
     err << e.diagnostic() << "\n";

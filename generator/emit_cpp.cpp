@@ -13,6 +13,7 @@
 
 #include "linear_form.hpp"
 #include "model_error.hpp"
+#include "output_files.hpp"
 #include "route_check.hpp"
 #include "solve.hpp"
 
@@ -360,15 +361,7 @@ int write_if_changed(const std::string& dir, const std::vector<EmittedFile>& fil
     std::ostringstream old;
     if (in) old << in.rdbuf();
     if (in && old.str() == f.text) continue;
-    std::filesystem::path tmp = path;
-    tmp += ".eomc-tmp";
-    {
-      std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-      out << f.text;
-      if (!out.flush()) throw ModelError({path.string(), 0, 0}, "cannot write the generated file", exit_io_error);
-    }
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) throw ModelError({path.string(), 0, 0}, "cannot write the generated file: " + ec.message(), exit_io_error);
+    write_file_atomically(path, f.text);
     ++changed;
   }
   return changed;

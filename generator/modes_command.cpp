@@ -10,6 +10,7 @@
 
 #include "load_model.hpp"
 #include "model_error.hpp"
+#include "output_files.hpp"
 #include "scenario.hpp"
 #include "solve.hpp"
 
@@ -119,19 +120,6 @@ std::string modes_json(const Model& model, const ModesReport& r) {
   return out + "  ]\n}\n";
 }
 
-void write_atomically(const std::filesystem::path& path, const std::string& text) {
-  std::filesystem::path tmp = path;
-  tmp += ".eomc-tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    f << text;
-    if (!f.flush()) throw ModelError({path.string(), 0, 0}, "cannot write the output file", exit_io_error);
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw ModelError({path.string(), 0, 0}, "cannot write the output file: " + ec.message(), exit_io_error);
-}
-
 }  // namespace
 
 int modes_command(const ModesRequest& req, std::ostream& out, std::ostream& err) {
@@ -170,7 +158,7 @@ int modes_command(const ModesRequest& req, std::ostream& out, std::ostream& err)
     std::error_code ec;
     std::filesystem::create_directories(req.output_dir, ec);
     if (ec) throw ModelError({req.output_dir, 0, 0}, "cannot create the output directory: " + ec.message(), exit_io_error);
-    for (const auto& [path, t] : files) write_atomically(path, t);
+    for (const auto& [path, t] : files) write_file_atomically(path, t);
   }
   out << text << std::flush;
   return exit_ok;

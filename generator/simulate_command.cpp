@@ -12,6 +12,7 @@
 #include "compile_model.hpp"
 #include "eomc/svg_plot.hpp"
 #include "model_error.hpp"
+#include "output_files.hpp"
 #include "load_model.hpp"
 #include "pipeline.hpp"
 #include "scenario.hpp"
@@ -21,19 +22,6 @@ namespace eomc {
 
 namespace {
 
-
-void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
-  std::filesystem::path tmp = path;
-  tmp += ".eomc-tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    f << text;
-    if (!f.flush()) throw ModelError({path.string(), 0, 0}, "cannot write the output file", exit_io_error);
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw ModelError({path.string(), 0, 0}, "cannot write the output file: " + ec.message(), exit_io_error);
-}
 
 }  // namespace
 

@@ -194,9 +194,18 @@ class Builder {
       rootF[i] = unknown(fmt::format("{}.root.F{}", e.name, axis_letter(i)));
       rootM[i] = unknown(fmt::format("{}.root.M{}", e.name, axis_letter(i)));
     }
-    // The axially rigid direction is held at both ends by the section's axial force.
-    held_[b.tip.body].insert(b.axis.index);
-    if (!b.root.is_ground()) held_[b.root.body].insert(b.axis.index);
+    // The axially rigid direction is held at both ends by the section's axial force. If neither
+    // end can move along the axis at all, that force is internal to a structure held on both
+    // sides (statically indeterminate): the ends are guided instead and the force is set to its
+    // stress-free value, zero.
+    ex tip_axial = sym_.without_derived(dot(kin_.displacement(b.tip), axis)).expand();
+    ex root_axial = sym_.without_derived(dot(kin_.displacement(b.root), axis)).expand();
+    if (tip_axial.is_zero() && root_axial.is_zero()) {
+      rows_.push_back({fmt::format("axial force of section '{}' (both ends fixed along its axis)", e.name), dot(tipF, axis)});
+    } else {
+      held_[b.tip.body].insert(b.axis.index);
+      if (!b.root.is_ground()) held_[b.root.body].insert(b.axis.index);
+    }
     // Loads on the bodies at the section's ends.
     if (!b.root.is_ground()) {
       loads_[b.root.body].at(root_r, rootF);

@@ -205,3 +205,30 @@ TEST(CheckCommand, OverridesMustNameAParameter) {
 }
 
 }  // namespace
+
+namespace {
+
+// Two masses joined by a massless section: the hand result is T^T Kc T with the section's tip
+// deflection w = zB - zA - L thA and slope th = thB - thA (the root's rigid extension by L along
+// +Y moves by zA + L thA), Kc = [[12EI/L^3, -6EI/L^2], [-6EI/L^2, 4EI/L]] (Appendix B).
+TEST(SmallModelsNewton, TwoMassesOnASectionMatchHandByBothRoutes) {
+  using namespace eomc::testing;
+  auto d = eomc::derive_model_file(data_path("models/two_masses_on_a_section.toml"));
+  const auto& s = *d.symbols;
+  GiNaC::ex EI = s.named("EI"), L = s.named("L"), kA = s.named("kA"), kT = s.named("kT");
+  GiNaC::matrix T{{-1, -L, 1, 0}, {0, -1, 0, 1}};
+  GiNaC::matrix Kc{{12 * EI / pow(L, 3), -6 * EI / pow(L, 2)}, {-6 * EI / pow(L, 2), 4 * EI / L}};
+  GiNaC::matrix hand = T.transpose().mul(Kc).mul(T);
+  hand(0, 0) += kA;
+  hand(1, 1) += kT;
+  for (unsigned i = 0; i < 4; ++i)
+    for (unsigned j = 0; j < 4; ++j) {
+      EXPECT_TRUE(same(d.lagrange.K(i, j), hand(i, j))) << "Lagrange K(" << i << "," << j << ")";
+      EXPECT_TRUE(same(d.newton.system.K(i, j), hand(i, j))) << "Newton-Euler K(" << i << "," << j << ")";
+    }
+  EXPECT_TRUE(eomc::check(d).identical());
+  // The section's Newton-Euler system is formed (points, guides): its tip shear is the beam force.
+  EXPECT_TRUE(d.newton.full_system);
+}
+
+}  // namespace

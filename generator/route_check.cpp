@@ -237,18 +237,15 @@ CheckReport check_routes(const SymbolTable& symbols, const Kinematics& kin, cons
     GiNaC::exmap values = random_parameter_point(symbols, p);
     SolvedSystem gl = solve_accelerations(lagrange, values, {symbols.model().file, 0, 0}, {}, massless);
     // The whole interaction system by Gauss-Jordan where it exists; else the projected system.
-    GiNaC::matrix gn_G = newton.full_system ? solve_interactions(symbols, newton.interactions, values).G
-                                            : solve_accelerations(newton.system, values, {symbols.model().file, 0, 0}, {}, massless).G;
-    struct {
-      GiNaC::matrix G;
-    } gn{gn_G};
+    const GiNaC::matrix gn = newton.full_system ? solve_interactions(symbols, newton.interactions, values).G
+                                                : solve_accelerations(newton.system, values, {symbols.model().file, 0, 0}, {}, massless).G;
     ++rep.points;
     for (unsigned i = 0; i < gl.G.rows(); ++i)
       for (unsigned j = 0; j < gl.G.cols(); ++j) {
         ++rep.g_entries_compared;
-        if (!(gl.G(i, j) - gn.G(i, j)).is_zero() && rep.g_mismatches.size() < 20)
+        if (!(gl.G(i, j) - gn(i, j)).is_zero() && rep.g_mismatches.size() < 20)
           rep.g_mismatches.push_back(fmt::format("point {}: G({}'', column {}): Lagrange {}, Newton-Euler {}", p + 1,
-                                                 gl.coordinates[i], j + 1, to_double(gl.G(i, j)), to_double(gn.G(i, j))));
+                                                 gl.coordinates[i], j + 1, to_double(gl.G(i, j)), to_double(gn(i, j))));
       }
   }
   return rep;

@@ -73,6 +73,9 @@ std::vector<CaseRun> run_scenario(const SimulateRequest& req, std::ostream& err)
       for (size_t k = 0; k < progs.size(); ++k) u[static_cast<Eigen::Index>(k)] = progs[k](t);
     };
     p.breakpoints = inputs.breakpoints;
+    for (size_t k = 0; k < inputs.programs.size(); ++k)
+      if (!inputs.programs[k].code.empty()) p.active_inputs.push_back(static_cast<int>(k));
+    if (p.active_inputs.empty()) p.active_inputs.push_back(0);  // keep the driver's input size
     p.x0 = Eigen::VectorXd::Zero(2 * n);
     for (const auto& [name, value] : sc.initial) {
       bool rate = name.ends_with("_dot");

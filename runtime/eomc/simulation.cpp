@@ -119,8 +119,20 @@ SimulationResult simulate(const SimulationProblem& p, const SimulationOptions& o
   ClassicRK4 rk4(x.size());
   LtiExponential* expo = nullptr;
   std::unique_ptr<LtiExponential> expo_owner;
+  // The exponential method's cost grows with the inputs it carries: keep the active ones only.
+  std::vector<int> active = p.active_inputs;
+  if (active.empty())
+    for (int k = 0; k < static_cast<int>(m); ++k) active.push_back(k);
+  InputFunction active_inputs = [&](double t, Eigen::VectorXd& ua) {
+    Eigen::VectorXd full(m);
+    inputs(t, full);
+    ua.resize(static_cast<Eigen::Index>(active.size()));
+    for (size_t k = 0; k < active.size(); ++k) ua[static_cast<Eigen::Index>(k)] = full[active[k]];
+  };
   if (o.method == Method::exponential) {
-    expo_owner = std::make_unique<LtiExponential>(p.A, p.B, o.input_degree);
+    Eigen::MatrixXd B_active(p.B.rows(), static_cast<Eigen::Index>(active.size()));
+    for (size_t k = 0; k < active.size(); ++k) B_active.col(static_cast<Eigen::Index>(k)) = p.B.col(active[k]);
+    expo_owner = std::make_unique<LtiExponential>(p.A, B_active, o.input_degree);
     expo = expo_owner.get();
   }
   for (long k = 1; k <= n_steps; ++k) {
@@ -130,8 +142,8 @@ SimulationResult simulate(const SimulationProblem& p, const SimulationOptions& o
       // Split the step at input breakpoints: the interpolating polynomial needs a smooth input.
       st = StepStatus::ok;
       for (double b : p.breakpoints)
-        if (b > t + 1e-12 && b < t_target - 1e-12 && st == StepStatus::ok) st = expo->step(inputs, t, x, b - t);
-      if (st == StepStatus::ok) st = expo->step(inputs, t, x, t_target - t);
+        if (b > t + 1e-12 && b < t_target - 1e-12 && st == StepStatus::ok) st = expo->step(active_inputs, t, x, b - t);
+      if (st == StepStatus::ok) st = expo->step(active_inputs, t, x, t_target - t);
     } else if (o.method == Method::rkg) {
       st = rkg.step(f, t, x, o.h);
     } else {

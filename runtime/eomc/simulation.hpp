@@ -25,6 +25,8 @@ struct SimulationProblem {
   LtiRhs rhs;                    // if empty: A x + B u
   InputFunction inputs;          // u(t), size B.cols()
   std::vector<double> breakpoints;  // times where u has a kink (exponential, dopri5 restart there)
+  std::vector<int> active_inputs;   // inputs that may be nonzero (empty: all); the exponential
+                                    // method discretizes only these columns of B
   Eigen::VectorXd x0;
   double t0 = 0, t1 = 1;
 };

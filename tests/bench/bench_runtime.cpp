@@ -71,6 +71,7 @@ eomc::rt::SimulationProblem bump_problem(Tractor& sys) {
     }
   };
   p.breakpoints = {0.0, 0.6815};
+  p.active_inputs = {8, 14, 26, 32};  // y33, y73 and their rates: the only nonzero inputs
   p.x0 = Eigen::VectorXd::Zero(58);
   p.t1 = 1.0;
   return p;

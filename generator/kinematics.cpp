@@ -98,6 +98,20 @@ Vec3 Kinematics::displacement(const PointRef& p) const {
   return displacement_at(p.body, position(p));
 }
 
+Kinematics::RelativeMotion Kinematics::section_tip_motion(const PointRef& root, const PointRef& tip, const Axis& axis,
+                                                          const GiNaC::ex& length) const {
+  Vec3 e = axis_vector(axis), r = position(root);
+  Vec3 extended{r[0] + length * e[0], r[1] + length * e[1], r[2] + length * e[2]};
+  Vec3 root_u = displacement_at(root.body, extended), tip_u = displacement(tip);
+  Vec3 root_phi = rotation(root.body), tip_phi = rotation(tip.body);
+  RelativeMotion m;
+  for (int i = 0; i < 3; ++i) {
+    m.displacement[i] = tip_u[i] - root_u[i];
+    m.rotation[i] = tip_phi[i] - root_phi[i];
+  }
+  return m;
+}
+
 Vec3 Kinematics::rotation(const std::string& body) const {
   if (body == "ground") return {0, 0, 0};
   return bodies_.at(body).rotation;

@@ -42,6 +42,13 @@ class Kinematics {
   // Rotation of a body; zero for ground.
   Vec3 rotation(const std::string& body) const;
 
+  // Motion of a cantilever section's tip point relative to the root's rigid extension by
+  // `length` along `axis` (displacement), and of the tip body relative to the root body (rotation).
+  struct RelativeMotion {
+    Vec3 displacement, rotation;
+  };
+  RelativeMotion section_tip_motion(const PointRef& root, const PointRef& tip, const Axis& axis, const GiNaC::ex& length) const;
+
  private:
   std::map<std::string, BodyMotion> bodies_;
 };

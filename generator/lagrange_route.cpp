@@ -88,18 +88,14 @@ struct EnergyBuilder {
     ex EI = parse_param(b.EI, who + " EI");
     Vec3 axis = axis_vector(b.axis);
     // Geometric tip motion relative to the root's rigid extension by L along the axis.
-    Vec3 root_r = kin.position(b.root);
-    Vec3 extended{root_r[0] + L * axis[0], root_r[1] + L * axis[1], root_r[2] + L * axis[2]};
-    Vec3 root_u = kin.displacement_at(b.root.body, extended);
-    Vec3 tip_u = kin.displacement(b.tip);
-    Vec3 root_phi = kin.rotation(b.root.body), tip_phi = kin.rotation(b.tip.body);
+    const Kinematics::RelativeMotion geo = kin.section_tip_motion(b.root, b.tip, b.axis, L);
     Vec3 du, dphi;
     for (int i = 0; i < 3; ++i) {
       std::optional<ExprText> tu, tr;
       if (b.tip_displacement) tu = (*b.tip_displacement)[i];
       if (b.tip_rotation) tr = (*b.tip_rotation)[i];
-      du[i] = deflection(tu, tip_u[i] - root_u[i], fmt::format("{} tip displacement along {}", who, axis_letter(i)), e.loc);
-      dphi[i] = deflection(tr, tip_phi[i] - root_phi[i], fmt::format("{} tip rotation about {}", who, axis_letter(i)), e.loc);
+      du[i] = deflection(tu, geo.displacement[i], fmt::format("{} tip displacement along {}", who, axis_letter(i)), e.loc);
+      dphi[i] = deflection(tr, geo.rotation[i], fmt::format("{} tip rotation about {}", who, axis_letter(i)), e.loc);
     }
     ex axial = dot(du, axis).expand();
     if (!axial.is_zero()) {
@@ -131,8 +127,7 @@ struct EnergyBuilder {
       geometric = dot(kin.rotation((*t.bodies)[1]), axis) - dot(kin.rotation((*t.bodies)[0]), axis);
     }
     ex twist = deflection(t.twist, geometric, who + " twist", e.loc);
-    ex k = t.stiffness ? parse_param(*t.stiffness, who + " stiffness")
-                       : parse_param(*t.JG, who + " JG") / parse_param(*t.length, who + " length");
+    ex k = torsion_stiffness(sym, t, who);
     part.V += GiNaC::numeric(1, 2) * k * GiNaC::pow(twist, 2);
     if (t.damping) {
       ex c = parse_param(*t.damping, who + " damping");
@@ -171,6 +166,11 @@ struct EnergyBuilder {
 };
 
 }  // namespace
+
+GiNaC::ex torsion_stiffness(const SymbolTable& sym, const Torsion& t, const std::string& who) {
+  if (t.stiffness) return sym.parse(*t.stiffness, scope_parameters, who + " stiffness");
+  return sym.parse(*t.JG, scope_parameters, who + " JG") / sym.parse(*t.length, scope_parameters, who + " length");
+}
 
 GiNaC::matrix beam2_stiffness(const SymbolTable& sym, const Beam2& b, const std::string& who) {
   ex L = sym.parse(b.length, scope_parameters, who + " length");

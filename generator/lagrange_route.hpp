@@ -40,6 +40,9 @@ LinearSystem lagrange_equations(const SymbolTable& symbols, const Energies& ener
 LinearSystem lagrange_equations(const SymbolTable& symbols, const GiNaC::ex& T, const GiNaC::ex& V,
                                 const GiNaC::ex& F, const std::vector<GiNaC::ex>& Q);
 
+// The stiffness of a torsion element: `stiffness`, or JG/L of a section.
+GiNaC::ex torsion_stiffness(const SymbolTable& symbols, const Torsion& t, const std::string& who);
+
 // The 4x4 stiffness of a two-node shear-corrected beam (shuttle report Appendix A).
 GiNaC::matrix beam2_stiffness(const SymbolTable& symbols, const Beam2& b, const std::string& who);
 

@@ -138,24 +138,26 @@ class Builder {
     return s.ends[0].is_ground() ? -y : y;
   }
 
+  // A force law on a written coordinate form (no points): the generalized force law * de/dq,
+  // shared with the Lagrange route; no system of interaction forces can be formed then.
+  void shared_force(const std::string& name, const ex& form, const ex& law) {
+    out_.full_system = false;
+    std::vector<ex> Q(n_, 0);
+    for (size_t i = 0; i < n_; ++i) Q[i] = law * linear_coefficient(form, sym_.x(i));
+    add_part("element", name, Q);
+  }
+
   void spring(const Element& e, const Spring& s) {
     std::string who = fmt::format("element '{}'", e.name);
+    ex k = sym_.parse(s.stiffness, scope_parameters, who + " stiffness");
+    ex c = s.damping ? sym_.parse(*s.damping, scope_parameters, who + " damping") : ex(0);
     if (!s.has_ends) {
-      // No points: the spring acts on its written deflection, shared with the Lagrange route.
-      out_.full_system = false;
       ex elong = sym_.parse(*s.deflection, scope_parameters | scope_coordinates, who + " deflection") + input_motion(s);
-      ex k = sym_.parse(s.stiffness, scope_parameters, who + " stiffness");
-      ex c = s.damping ? sym_.parse(*s.damping, scope_parameters, who + " damping") : ex(0);
-      ex law = -k * elong - c * sym_.rate_of(elong);
-      std::vector<ex> Q(n_, 0);
-      for (size_t i = 0; i < n_; ++i) Q[i] = law * linear_coefficient(elong, sym_.x(i));
-      add_part("element", e.name, Q);
+      shared_force(e.name, elong, -k * elong - c * sym_.rate_of(elong));
       return;
     }
     Vec3 d = axis_vector(s.direction);
     ex elong = dot(kin_.displacement(s.ends[1]), d) - dot(kin_.displacement(s.ends[0]), d) + input_motion(s);
-    ex k = sym_.parse(s.stiffness, scope_parameters, who + " stiffness");
-    ex c = s.damping ? sym_.parse(*s.damping, scope_parameters, who + " damping") : ex(0);
     // Hooke's law (thesis eq 78): force on the second end's body along d.
     ex law = -k * elong - c * sym_.rate_of(elong);
     ex f = unknown(e.name);
@@ -182,8 +184,9 @@ class Builder {
     Vec3 span = scale(L, axis);  // root point to tip point
     // Tip motion relative to the root's rigid extension, from the points.
     Vec3 root_r = kin_.position(b.root), tip_r = kin_.position(b.tip);
-    Vec3 du = add(kin_.displacement(b.tip), neg(kin_.displacement_at(b.root.body, add(root_r, span))));
-    Vec3 dphi = add(kin_.rotation(b.tip.body), neg(kin_.rotation(b.root.body)));
+    const Kinematics::RelativeMotion rel = kin_.section_tip_motion(b.root, b.tip, b.axis, L);
+    const Vec3& du = rel.displacement;
+    const Vec3& dphi = rel.rotation;
     ex axial = sym_.without_derived(dot(du, axis)).expand();
     if (!axial.is_zero()) out_.working_reactions.push_back({e.name, "axial", axial, e.loc});
 
@@ -257,26 +260,17 @@ class Builder {
 
   void torsion(const Element& e, const Torsion& t) {
     std::string who = fmt::format("element '{}'", e.name);
+    ex k = torsion_stiffness(sym_, t, who);
+    ex c = t.damping ? sym_.parse(*t.damping, scope_parameters, who + " damping") : ex(0);
     if (!t.bodies) {
-      // Only the written twist is known (e.g. between a body and a massless joint): a shared
-      // generalized force, as for a spring without points.
-      out_.full_system = false;
+      // Only the written twist is known (e.g. between a body and a massless joint).
       ex twist = sym_.parse(*t.twist, scope_parameters | scope_coordinates, who + " twist");
-      ex k = t.stiffness ? sym_.parse(*t.stiffness, scope_parameters, who + " stiffness")
-                         : sym_.parse(*t.JG, scope_parameters, who + " JG") / sym_.parse(*t.length, scope_parameters, who + " length");
-      ex c = t.damping ? sym_.parse(*t.damping, scope_parameters, who + " damping") : ex(0);
-      ex law = -k * twist - c * sym_.rate_of(twist);
-      std::vector<ex> Q(n_, 0);
-      for (size_t i = 0; i < n_; ++i) Q[i] = law * linear_coefficient(twist, sym_.x(i));
-      add_part("element", e.name, Q);
+      shared_force(e.name, twist, -k * twist - c * sym_.rate_of(twist));
       return;
     }
     Vec3 axis = axis_vector(*t.axis);
     const auto& [A, B] = *t.bodies;
     ex twist = dot(kin_.rotation(B), axis) - dot(kin_.rotation(A), axis);
-    ex k = t.stiffness ? sym_.parse(*t.stiffness, scope_parameters, who + " stiffness")
-                       : sym_.parse(*t.JG, scope_parameters, who + " JG") / sym_.parse(*t.length, scope_parameters, who + " length");
-    ex c = t.damping ? sym_.parse(*t.damping, scope_parameters, who + " damping") : ex(0);
     ex law = -k * twist - c * sym_.rate_of(twist);
     ex m = unknown(e.name);
     rows_.push_back({fmt::format("Hooke's law of element '{}'", e.name), m - law});
@@ -290,7 +284,7 @@ class Builder {
   // A beam on explicit end DOFs: its end forces as generalized forces -K d (shared description).
   void beam2(const Element& e, const Beam2& b) {
     std::string who = fmt::format("element '{}'", e.name);
-    out_.full_system = false;
+    out_.full_system = false;  // written end DOFs, no points
     GiNaC::matrix d(4, 1);
     for (int i = 0; i < 4; ++i) d(i, 0) = sym_.parse(b.dofs[i], scope_parameters | scope_coordinates, fmt::format("{} dofs[{}]", who, i));
     GiNaC::matrix f = beam2_stiffness(sym_, b, who).mul(d).mul_scalar(-1);

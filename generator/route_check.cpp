@@ -61,16 +61,12 @@ std::map<std::string, std::vector<std::string>> geometry_mismatches(const Symbol
             "element '{}' (line {}): its deflection '{}' differs from the motion of its points {} -> {} by {}", e.name,
             s->deflection->loc.line, s->deflection->text, s->ends[0].str(), s->ends[1].str(), to_text(diff)));
     } else if (auto b = std::get_if<Beam>(&e.kind)) {
-      ex L = sym.parse(b->length, scope_parameters, "length");
-      Vec3 axis = axis_vector(b->axis);
-      Vec3 root_r = kin.position(b->root);
-      Vec3 ext{root_r[0] + L * axis[0], root_r[1] + L * axis[1], root_r[2] + L * axis[2]};
-      Vec3 root_u = kin.displacement_at(b->root.body, ext), tip_u = kin.displacement(b->tip);
-      Vec3 rphi = kin.rotation(b->root.body), tphi = kin.rotation(b->tip.body);
+      const Kinematics::RelativeMotion geo =
+          kin.section_tip_motion(b->root, b->tip, b->axis, sym.parse(b->length, scope_parameters, "length"));
       for (int i = 0; i < 3; ++i) {
         if (b->tip_displacement) {
           const ExprText& t = (*b->tip_displacement)[i];
-          ex diff = sym.without_derived(sym.parse(t, motion, "tip displacement") - (tip_u[i] - root_u[i])).expand();
+          ex diff = sym.without_derived(sym.parse(t, motion, "tip displacement") - geo.displacement[i]).expand();
           if (!diff.is_zero())
             out[e.name].push_back(fmt::format("element '{}' (line {}): its tip displacement along {} '{}' differs from the motion of "
                                               "{} relative to {} extended by its length by {}",
@@ -78,7 +74,7 @@ std::map<std::string, std::vector<std::string>> geometry_mismatches(const Symbol
         }
         if (b->tip_rotation) {
           const ExprText& t = (*b->tip_rotation)[i];
-          ex diff = sym.without_derived(sym.parse(t, motion, "tip rotation") - (tphi[i] - rphi[i])).expand();
+          ex diff = sym.without_derived(sym.parse(t, motion, "tip rotation") - geo.rotation[i]).expand();
           if (!diff.is_zero())
             out[e.name].push_back(fmt::format("element '{}' (line {}): its tip rotation about {} '{}' differs from the rotation of "
                                               "body '{}' relative to body '{}' by {}",

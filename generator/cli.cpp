@@ -53,21 +53,18 @@ struct Options {
 };
 
 // Runs the two-route check; a disagreement stops the command unless skipped (loudly).
-void require_identical_routes(const Derivation& d, const Options& o, std::ostream& err) {
+void check_unless_skipped(const Derivation& d, const Options& o, std::ostream& err) {
   if (o.skip_check) {
     err << "eomc: warning: --skip-check: the Lagrange and Newton-Euler routes were not compared; "
            "these equations are unverified\n";
     return;
   }
-  CheckReport r = check(d, o.points);
-  if (!r.identical())
-    throw ModelError({d.model->file, 0, 0}, "the two routes disagree; run 'eomc check " + d.model->file + "' for the report",
-                     exit_check_failed);
+  require_identical_routes(d, o.points);
 }
 
 std::string render_print(const Options& o, std::ostream& err) {
   Derivation d = derive_model_file(o.model_path, parse_overrides(o.sets));
-  require_identical_routes(d, o, err);
+  check_unless_skipped(d, o, err);
   if (o.forces) {
     if (!d.newton.full_system)
       throw unsupported({d.model->file, 0, 0}, "--forces for a model with massless coordinates or springs without points");
@@ -155,7 +152,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     if (check_cmd->parsed()) return run_check(o, out);
     if (emit->parsed()) {
       Derivation d = derive_model_file(o.model_path);
-      require_identical_routes(d, o, err);
+      check_unless_skipped(d, o, err);
       std::ifstream in(o.model_path, std::ios::binary);
       std::ostringstream bytes;
       bytes << in.rdbuf();

@@ -138,13 +138,10 @@ int modes_command(const ModesRequest& req, std::ostream& out, std::ostream& err)
   }
   std::string text;
   std::vector<std::pair<std::filesystem::path, std::string>> files;
+  if (req.skip_check) err << "eomc: warning: --skip-check: the two routes were not compared\n";
   for (const auto& [name, overrides] : cases) {
     Derivation d = derive_model(base, overrides);
-    if (req.skip_check) {
-      err << "eomc: warning: --skip-check: the two routes were not compared\n";
-    } else if (!check(d, 2).identical()) {
-      throw ModelError({base.file, 0, 0}, "the two routes disagree; run 'eomc check' for the report", exit_check_failed);
-    }
+    if (!req.skip_check) require_identical_routes(d, 2);
     ModesReport r = analyse_modes(d, req.zero_tolerance);
     r.case_name = name;
     text += format_modes(base, r) + "\n";

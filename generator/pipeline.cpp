@@ -2,6 +2,7 @@
 #include "pipeline.hpp"
 
 #include "load_model.hpp"
+#include "model_error.hpp"
 #include "solve.hpp"
 
 namespace eomc {
@@ -30,6 +31,12 @@ Derivation derive_model_file(const std::string& path, const std::map<std::string
 
 CheckReport check(const Derivation& d, int points) {
   return check_routes(*d.symbols, *d.kinematics, d.energies, d.lagrange, d.newton, points);
+}
+
+void require_identical_routes(const Derivation& d, int points) {
+  if (!check(d, points).identical())
+    throw ModelError({d.model->file, 0, 0}, "the two routes disagree; run 'eomc check " + d.model->file + "' for the report",
+                     exit_check_failed);
 }
 
 }  // namespace eomc

@@ -35,4 +35,8 @@ Derivation derive_model(Model model, const std::map<std::string, GiNaC::numeric>
 // The two-route check of a derivation.
 CheckReport check(const Derivation& d, int points = 3);
 
+// Refuses a derivation whose routes disagree: ModelError with exit code 4 that points at
+// 'eomc check'. Commands that offer --skip-check call it unless told not to.
+void require_identical_routes(const Derivation& d, int points = 3);
+
 }  // namespace eomc

@@ -42,11 +42,7 @@ std::vector<CaseRun> run_scenario(const SimulateRequest& req, std::ostream& err)
     for (const auto& [k, v] : c.parameters) overrides[k] = exact_rational(v);
     for (const auto& [k, v] : req.overrides) overrides[k] = v;
     Derivation d = derive_model(base, overrides);
-    if (!req.skip_check) {
-      CheckReport r = check(d, 2);
-      if (!r.identical())
-        throw ModelError({d.model->file, 0, 0}, "the two routes disagree; run 'eomc check' for the report", exit_check_failed);
-    }
+    if (!req.skip_check) require_identical_routes(d, 2);
     const SolvedSystem& s = d.solved;
     const Eigen::Index n = static_cast<Eigen::Index>(s.n());
     Eigen::MatrixXd G = to_eigen(s.G);

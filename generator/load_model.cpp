@@ -199,14 +199,7 @@ class ModelBuilder {
     }
   }
 
-  const toml::array* array_of_tables(const char* key) {
-    const toml::node* n = doc_.get(key);
-    if (!n) return nullptr;
-    const toml::array* a = n->as_array();
-    if (!a || !a->is_array_of_tables())
-      r_.fail(r_.loc(*n), fmt::format("'{}' must be an array of tables ([[{}]])", key, key));
-    return a;
-  }
+  const toml::array* array_of_tables(const char* key) const { return r_.array_of_tables(doc_, key); }
 
   void read_bodies() {
     const toml::array* a = array_of_tables("bodies");

@@ -103,9 +103,7 @@ Scenario load_scenario(const std::string& path, const Model& model) {
       s.inputs.push_back(std::move(si));
     }
   }
-  if (const toml::node* cs = doc.get("cases")) {
-    const toml::array* a = cs->as_array();
-    if (!a || !a->is_array_of_tables()) r.fail(r.loc(*cs), "'cases' must be an array of tables ([[cases]])");
+  if (const toml::array* a = r.array_of_tables(doc, "cases")) {
     std::set<std::string> names;
     for (const toml::node& n : *a) {
       const auto& ct = *n.as_table();

@@ -141,6 +141,15 @@ class Reader {
     return r;
   }
 
+  // `doc[key]` as an array of tables ([[key]]), or nullptr when absent.
+  const toml::array* array_of_tables(const toml::table& doc, const char* key) const {
+    const toml::node* n = doc.get(key);
+    if (!n) return nullptr;
+    const toml::array* a = n->as_array();
+    if (!a || !a->is_array_of_tables()) fail(loc(*n), fmt::format("'{}' must be an array of tables ([[{}]])", key, key));
+    return a;
+  }
+
   const toml::table& table_of(const toml::node& n, const std::string& what) const {
     if (auto t = n.as_table()) return *t;
     fail(loc(n), what + " must be a table");

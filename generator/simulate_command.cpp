@@ -27,14 +27,21 @@ namespace {
 
 std::vector<CaseRun> run_scenario(const SimulateRequest& req, std::ostream& err) {
   Model base = load_model(req.model_path);
-  Scenario sc = load_scenario(req.scenario_path, base);
+  return run_scenario(req, base, load_scenario(req.scenario_path, base), err);
+}
+
+std::vector<CaseRun> run_scenario(const SimulateRequest& req, const Model& base, const Scenario& sc, std::ostream& err) {
   std::vector<CaseRun> runs;
   std::shared_ptr<rt::GeneratedModel> compiled;
+  std::map<std::string, double> compiled_values;  // what the compiled model holds now
   if (req.compile) {
     std::ifstream in(req.model_path, std::ios::binary);
     std::ostringstream bytes;
     bytes << in.rdbuf();
-    compiled = compile_and_load(derive_model(base), req.model_path, bytes.str(), err);
+    Derivation defaults = derive_model(base);
+    compiled = compile_and_load(defaults, req.model_path, bytes.str(), err);
+    GiNaC::exmap values = defaults.symbols->parameter_values();
+    for (const auto& p : base.parameters) compiled_values[p.name] = to_double(values.at(defaults.symbols->named(p.name)));
   }
   for (const ScenarioCase& c : sc.cases) {
     if (!req.only_case.empty() && c.name != req.only_case) continue;
@@ -54,9 +61,15 @@ std::vector<CaseRun> run_scenario(const SimulateRequest& req, std::ostream& err)
     p.B = Eigen::MatrixXd::Zero(2 * n, m);
     p.B.bottomRows(n) = G.rightCols(m);
     if (compiled) {
-      // The emitted solver: parameters set at run time, its own constant matrices and RHS.
-      for (const auto& p : base.parameters)
-        compiled->set_parameter(p.name, to_double(d.symbols->parameter_values().at(d.symbols->named(p.name))));
+      // The emitted solver: parameters set at run time (each set recomputes its constant
+      // matrices, so only the ones that change), its own constant matrices and RHS.
+      GiNaC::exmap values = d.symbols->parameter_values();
+      for (const auto& p : base.parameters) {
+        double v = to_double(values.at(d.symbols->named(p.name)));
+        if (compiled_values[p.name] == v) continue;
+        compiled->set_parameter(p.name, v);
+        compiled_values[p.name] = v;
+      }
       p.A = compiled->A();
       p.B = compiled->B();
       p.rhs = [compiled](double t, const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& dx) {
@@ -133,13 +146,10 @@ std::vector<CaseRun> run_scenario(const SimulateRequest& req, std::ostream& err)
 }
 
 int simulate_command(const SimulateRequest& req, std::ostream& out, std::ostream& err) {
-  std::vector<CaseRun> runs = run_scenario(req, err);
   Model base = load_model(req.model_path);
   Scenario sc = load_scenario(req.scenario_path, base);
-  std::filesystem::path dir = req.output_dir;
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw ModelError({dir.string(), 0, 0}, "cannot create the output directory: " + ec.message(), exit_io_error);
+  std::vector<CaseRun> runs = run_scenario(req, base, sc, err);
+  std::filesystem::path dir = req.output_dir;  // created by the file writer
   // Render everything first, write at the end: a failure leaves no partial set of files.
   std::vector<std::pair<std::filesystem::path, std::string>> files;
   for (const auto& run : runs) {

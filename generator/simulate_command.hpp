@@ -9,6 +9,8 @@
 #include <ginac/ginac.h>
 
 #include "eomc/simulation.hpp"
+#include "model_ir.hpp"
+#include "scenario.hpp"
 
 namespace eomc {
 
@@ -35,6 +37,8 @@ struct CaseRun {
 // Runs every case of the scenario. Throws ModelError for bad input or a failed run (the
 // message carries the stability diagnosis); writes nothing itself.
 std::vector<CaseRun> run_scenario(const SimulateRequest& req, std::ostream& err);
+// Same, for a model and scenario already loaded.
+std::vector<CaseRun> run_scenario(const SimulateRequest& req, const Model& model, const Scenario& scenario, std::ostream& err);
 
 // The command: runs, then writes <dir>/<case>.csv and <dir>/plot.svg through temporary files
 // and renames, only when every case succeeded. Returns the exit code.

@@ -153,10 +153,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     if (emit->parsed()) {
       Derivation d = derive_model_file(o.model_path);
       check_unless_skipped(d, o, err);
-      std::ifstream in(o.model_path, std::ios::binary);
-      std::ostringstream bytes;
-      bytes << in.rdbuf();
-      int changed = write_if_changed(emit_dir, emit_model(d, o.model_path, bytes.str()));
+      int changed = write_if_changed(emit_dir, emit_model(d, o.model_path, d.model->source_text));
       out << fmt::format("eomc emit: {} -> {} ({} file(s) changed)\n", o.model_path, emit_dir, changed);
       return exit_ok;
     }

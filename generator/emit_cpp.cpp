@@ -357,10 +357,7 @@ int write_if_changed(const std::string& dir, const std::vector<EmittedFile>& fil
   int changed = 0;
   for (const auto& f : files) {
     std::filesystem::path path = std::filesystem::path(dir) / f.name;
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream old;
-    if (in) old << in.rdbuf();
-    if (in && old.str() == f.text) continue;
+    if (read_whole_file(path) == f.text) continue;
     write_file_atomically(path, f.text);
     ++changed;
   }

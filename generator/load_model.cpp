@@ -11,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include "model_error.hpp"
+#include "output_files.hpp"
 #include "toml_reader.hpp"
 
 namespace eomc {
@@ -453,15 +454,15 @@ Model load_model_from_string(const std::string& text, const std::string& path) {
     SourceLoc l{path, static_cast<int>(e.source().begin.line), static_cast<int>(e.source().begin.column)};
     throw ModelError(l, fmt::format("malformed TOML: {}", e.description()));
   }
-  return detail::ModelBuilder(doc, path).build();
+  Model m = detail::ModelBuilder(doc, path).build();
+  m.source_text = text;
+  return m;
 }
 
 Model load_model(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ModelError({path, 0, 0}, "cannot open the model file", exit_io_error);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return load_model_from_string(ss.str(), path);
+  std::optional<std::string> text = read_whole_file(path);
+  if (!text) throw ModelError({path, 0, 0}, "cannot open the model file", exit_io_error);
+  return load_model_from_string(*text, path);
 }
 
 }  // namespace eomc

@@ -170,6 +170,7 @@ struct Bond {
 
 struct Model {
   std::string file;
+  std::string source_text;  // the bytes the model was read from (hashed into emitted code)
   std::string name, title, units;
   std::vector<Parameter> parameters;
   std::vector<DerivedParameter> derived;

@@ -1,12 +1,21 @@
-// Atomic file output shared by print, simulate, modes and emit.
+// Whole-file reading and atomic writing shared by the loaders and the commands.
 #include "output_files.hpp"
 
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 
 #include "model_error.hpp"
 
 namespace eomc {
+
+std::optional<std::string> read_whole_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
 
 void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
   std::error_code ec;

@@ -9,6 +9,7 @@
 
 #include "linear_form.hpp"
 #include "model_error.hpp"
+#include "output_files.hpp"
 #include "toml_reader.hpp"
 
 namespace eomc {
@@ -22,13 +23,11 @@ double number_of(const detail::Reader& r, const toml::node& n, const std::string
 }  // namespace
 
 Scenario load_scenario(const std::string& path, const Model& model) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ModelError({path, 0, 0}, "cannot open the scenario file", exit_io_error);
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  std::optional<std::string> text = read_whole_file(path);
+  if (!text) throw ModelError({path, 0, 0}, "cannot open the scenario file", exit_io_error);
   toml::table doc;
   try {
-    doc = toml::parse(ss.str(), path);
+    doc = toml::parse(*text, path);
   } catch (const toml::parse_error& e) {
     throw ModelError({path, static_cast<int>(e.source().begin.line), static_cast<int>(e.source().begin.column)},
                      fmt::format("malformed TOML: {}", e.description()));

@@ -35,11 +35,8 @@ std::vector<CaseRun> run_scenario(const SimulateRequest& req, const Model& base,
   std::shared_ptr<rt::GeneratedModel> compiled;
   std::map<std::string, double> compiled_values;  // what the compiled model holds now
   if (req.compile) {
-    std::ifstream in(req.model_path, std::ios::binary);
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
     Derivation defaults = derive_model(base);
-    compiled = compile_and_load(defaults, req.model_path, bytes.str(), err);
+    compiled = compile_and_load(defaults, req.model_path, base.source_text, err);
     GiNaC::exmap values = defaults.symbols->parameter_values();
     for (const auto& p : base.parameters) compiled_values[p.name] = to_double(values.at(defaults.symbols->named(p.name)));
   }

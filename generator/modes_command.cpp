@@ -11,6 +11,7 @@
 #include "load_model.hpp"
 #include "model_error.hpp"
 #include "output_files.hpp"
+#include "print_equations.hpp"
 #include "scenario.hpp"
 #include "solve.hpp"
 
@@ -94,14 +95,9 @@ std::string damped_csv(const ModesReport& r) {
 }
 
 std::string modes_json(const Model& model, const ModesReport& r) {
-  auto names = [](const std::vector<std::string>& v) {
-    std::string s = "[";
-    for (size_t i = 0; i < v.size(); ++i) s += fmt::format("{}\"{}\"", i ? ", " : "", v[i]);
-    return s + "]";
-  };
-  std::string out = fmt::format("{{\n  \"model\": \"{}\",\n  \"case\": \"{}\",\n  \"zero_tolerance\": {},\n  \"zero_modes\": {},\n  \"residual\": {},\n",
-                                model.name, r.case_name, r.modes.zero_tolerance, r.modes.zero_modes, r.modes.residual);
-  out += fmt::format("  \"coordinates\": {},\n  \"bodies\": {},\n  \"undamped\": [\n", names(r.coordinates), names(r.bodies));
+  std::string out = fmt::format("{{\n  \"model\": {},\n  \"case\": {},\n  \"zero_tolerance\": {},\n  \"zero_modes\": {},\n  \"residual\": {},\n",
+                                json_string(model.name), json_string(r.case_name), r.modes.zero_tolerance, r.modes.zero_modes, r.modes.residual);
+  out += fmt::format("  \"coordinates\": {},\n  \"bodies\": {},\n  \"undamped\": [\n", json_names(r.coordinates), json_names(r.bodies));
   for (size_t j = 0; j < r.modes.undamped.size(); ++j) {
     const auto& m = r.modes.undamped[j];
     std::string shape, energy;

@@ -54,6 +54,18 @@ std::string tex_name(const std::string& name) {
   return out;
 }
 
+std::string json_matrix(const GiNaC::matrix& m, const std::string& indent) {
+  std::string out = "[";
+  for (unsigned i = 0; i < m.rows(); ++i) {
+    out += i ? ",\n" + indent + " [" : "[";
+    for (unsigned j = 0; j < m.cols(); ++j) out += fmt::format("{}{}", j ? ", " : "", to_double(m(i, j)));
+    out += "]";
+  }
+  return out + "]";
+}
+
+}  // namespace
+
 std::string json_string(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
@@ -72,18 +84,6 @@ std::string json_names(const std::vector<std::string>& v) {
   for (size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + json_string(v[i]);
   return out + "]";
 }
-
-std::string json_matrix(const GiNaC::matrix& m, const std::string& indent) {
-  std::string out = "[";
-  for (unsigned i = 0; i < m.rows(); ++i) {
-    out += i ? ",\n" + indent + " [" : "[";
-    for (unsigned j = 0; j < m.cols(); ++j) out += fmt::format("{}{}", j ? ", " : "", to_double(m(i, j)));
-    out += "]";
-  }
-  return out + "]";
-}
-
-}  // namespace
 
 std::string listing_name_x(const std::string& c) { return upper(c); }
 std::string listing_name_v(const std::string& c) { return "V" + upper(c); }

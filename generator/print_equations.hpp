@@ -8,6 +8,10 @@
 
 namespace eomc {
 
+// JSON text of a string (escaped, quoted) and of a list of names.
+std::string json_string(const std::string& s);
+std::string json_names(const std::vector<std::string>& v);
+
 // Column labels of the listing, as the thesis's TRB printed them: X1, VX1, AX1, FDB1, Y11, YD11.
 std::string listing_name_x(const std::string& coordinate);
 std::string listing_name_v(const std::string& coordinate);

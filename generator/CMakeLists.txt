@@ -9,6 +9,7 @@ add_library(eomc_generator STATIC
   kinematics.cpp
   lagrange_route.cpp
   newton_euler_route.cpp
+  bonds.cpp
   route_check.cpp
   gauss_jordan.cpp
   solve.cpp

@@ -161,6 +161,15 @@ struct EnergyBuilder {
         ex ui = deflection(tu, u[i], fmt::format("{} displacement along {}", who, axis_letter(i)), l.loc);
         for (size_t r = 0; r < sym.n_coordinates(); ++r) part.Q[r] += f * linear_coefficient(ui, sym.x(r));
       }
+      if (!l.moment) continue;
+      // A couple works on the body's rotation.
+      Vec3 th = kin.rotation(l.point.body);
+      for (int i = 0; i < 3; ++i) {
+        std::string wm = fmt::format("{} moment about {}", who, axis_letter(i));
+        ex mo = sym.parse((*l.moment)[i], scope_parameters | scope_load_inputs, wm);
+        if (!mo.is_zero()) require_linear_form(mo, sym.loads(), (*l.moment)[i].loc, wm);
+        for (size_t r = 0; r < sym.n_coordinates(); ++r) part.Q[r] += mo * linear_coefficient(th[i], sym.x(r));
+      }
     }
   }
 };

@@ -70,6 +70,9 @@ struct Body {
   Vec3Text translation;                      // displacement of G, linear in the coordinates
   Vec3Text rotation;                         // small rotations about X, Y, Z, linear in the coordinates
   std::vector<Point> points;
+  // Reference position of G in the global axes (optional): with it, eomc checks that the two
+  // points of a connection coincide at equilibrium and knows the rigid motions of the model.
+  std::optional<Vec3Text> position;
   SourceLoc loc;
 };
 
@@ -159,12 +162,27 @@ struct Load {
   std::string name;
   PointRef point;
   Vec3Text force;
+  std::optional<Vec3Text> moment;        // a couple on the point's body, linear in the load inputs
   std::optional<Vec3Text> displacement;  // explicit point displacement for the virtual work
   SourceLoc loc;
 };
 
-struct Bond {
-  ExprText equation;  // linear relation among the coordinates (tram issue)
+// A linear bond equation among the geometric coordinates, "expr = 0" or "lhs = rhs".
+struct BondEquation {
+  std::string name;
+  ExprText lhs, rhs;  // rhs is "0" when the equation has no '='
+  SourceLoc loc;
+};
+
+// Geometric coordinates with bonds (the tram paper's x = W x_q): when a model has a [bonds]
+// table, its coordinates are geometric, every connection is a point-coincidence bond on the
+// relative motions it constrains, and `equations` add linear bonds. eomc eliminates the
+// dependent coordinates; `generalized` names the independent ones in their order (empty: eomc
+// chooses).
+struct Bonds {
+  std::vector<std::string> generalized;
+  std::vector<SourceLoc> generalized_locs;
+  std::vector<BondEquation> equations;
   SourceLoc loc;
 };
 
@@ -180,7 +198,10 @@ struct Model {
   std::vector<Element> elements;
   std::vector<Connection> connections;
   std::vector<Load> loads;
-  std::vector<Bond> bonds;
+  std::optional<Bonds> bonds;
+  // Set on the model rewritten in the generalized coordinates: its connections carry the bonds'
+  // reactions, which may be statically indeterminate (two ball joints on one hinge line).
+  bool reduced_from_bonds = false;
 
   const Body* find_body(const std::string& n) const;
   const Point* find_point(const PointRef& ref) const;

@@ -49,6 +49,9 @@ class Builder {
     const Model& m = sym_.model();
     for (const Body& b : m.bodies) loads_[b.name];
     for (const auto& c : m.coordinates) out_.full_system = out_.full_system && !c.massless;
+    // Joints that are bonds may be statically indeterminate (the tram's two frame joints carry
+    // six reactions of rank five): the route is the projection, where reactions drop out.
+    if (m.reduced_from_bonds) out_.full_system = false;
     for (const Element& e : m.elements) {
       if (auto s = std::get_if<Spring>(&e.kind)) spring(e, *s);
       else if (auto b = std::get_if<Beam>(&e.kind)) beam(e, *b);
@@ -324,9 +327,14 @@ class Builder {
     Vec3 f;
     for (int i = 0; i < 3; ++i)
       f[i] = sym_.parse(l.force[i], scope_parameters | scope_load_inputs, fmt::format("{} force along {}", who, axis_letter(i)));
+    Vec3 mo{0, 0, 0};
+    if (l.moment)
+      for (int i = 0; i < 3; ++i)
+        mo[i] = sym_.parse((*l.moment)[i], scope_parameters | scope_load_inputs, fmt::format("{} moment about {}", who, axis_letter(i)));
     Vec3 r = kin_.position(l.point);
     loads_[l.point.body].at(r, f);
-    add_part("load", l.name, generalized(l.point.body, r, f, {0, 0, 0}));
+    loads_[l.point.body].couple(mo);
+    add_part("load", l.name, generalized(l.point.body, r, f, mo));
   }
 
   void bodies() {

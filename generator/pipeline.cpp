@@ -9,6 +9,10 @@ namespace eomc {
 
 Derivation derive_model(Model model, const std::map<std::string, GiNaC::numeric>& overrides) {
   Derivation d;
+  if (model.bonds) {
+    d.bonds = reduce_bonds(model, overrides);
+    model = reduced_model(*d.bonds);
+  }
   d.model = std::make_unique<Model>(std::move(model));
   d.symbols = std::make_unique<SymbolTable>(*d.model, overrides);
   d.kinematics = std::make_unique<Kinematics>(*d.symbols);

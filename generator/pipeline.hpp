@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "bonds.hpp"
 #include "kinematics.hpp"
 #include "lagrange_route.hpp"
 #include "linear_system.hpp"
@@ -16,6 +17,9 @@ namespace eomc {
 
 // Everything derived from one model file. Owns the model so that symbols can refer to it.
 struct Derivation {
+  // For a model with [bonds]: the geometric stage and W; `model` is then the model rewritten in
+  // the generalized coordinates.
+  std::unique_ptr<BondReduction> bonds;
   std::unique_ptr<Model> model;
   std::unique_ptr<SymbolTable> symbols;
   std::unique_ptr<Kinematics> kinematics;

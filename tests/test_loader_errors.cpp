@@ -98,13 +98,13 @@ TEST(BadInput, UnknownFormatIsAUsageError) {
   EXPECT_EQ(r.out, "");
 }
 
-TEST(BadInput, BondsAreReportedUnsupported) {
-  std::string text = read_file(data_path("models/quarter_car.toml")) + "\n[[bonds]]\nequation = \"zs - zu\"\n";
+TEST(BadInput, BondsWithoutConnectionsOrEquationsAreAnError) {
+  std::string text = read_file(data_path("models/quarter_car.toml")) + "\n[bonds]\n";
   auto dir = scratch_dir("bonds");
   std::string model = write_file(dir / "model.toml", text);
   CliResult r = run({"print", model});
-  EXPECT_EQ(r.code, eomc::exit_unsupported);
-  EXPECT_NE(r.err.find("bond equations ([[bonds]]) is not supported yet"), std::string::npos) << r.err;
+  EXPECT_EQ(r.code, eomc::exit_model_error);
+  EXPECT_NE(r.err.find("[bonds] is given but the model has no connection or bond equation"), std::string::npos) << r.err;
 }
 
 }  // namespace

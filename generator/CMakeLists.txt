@@ -14,6 +14,7 @@ add_library(eomc_generator STATIC
   gauss_jordan.cpp
   solve.cpp
   print_equations.cpp
+  print_bonds.cpp
   pipeline.cpp
   scenario.cpp
   emit_cpp.cpp

@@ -67,7 +67,7 @@ std::string render_print(const Options& o, std::ostream& err) {
   check_unless_skipped(d, o, err);
   if (o.forces) {
     if (!d.newton.full_system)
-      throw unsupported({d.model->file, 0, 0}, "--forces for a model with massless coordinates or springs without points");
+      throw unsupported({d.model->file, 0, 0}, "--forces for a model with massless coordinates, springs without points or bonds");
     SolvedInteractions z = solve_interactions(*d.symbols, d.newton.interactions, d.symbols->parameter_values());
     GiNaC::matrix rows(z.n_interactions, z.Z.cols());
     for (unsigned i = 0; i < z.n_interactions; ++i)
@@ -76,9 +76,9 @@ std::string render_print(const Options& o, std::ostream& err) {
     return interaction_listing(d.solved, names, rows);
   }
   if (o.format == "appendix-c") return appendix_c_listing(d.solved);
-  if (o.format == "latex") return latex_matrices(*d.model, d.lagrange);
-  if (o.format == "markdown") return markdown_matrices(*d.model, d.lagrange);
-  if (o.format == "json") return json_matrices(*d.model, d.solved);
+  if (o.format == "latex") return latex_matrices(*d.model, d.lagrange, d.bonds.get());
+  if (o.format == "markdown") return markdown_matrices(*d.model, d.lagrange, d.bonds.get());
+  if (o.format == "json") return json_matrices(*d.model, d.solved, d.bonds.get());
   internal_bug("unhandled format " + o.format);
 }
 
@@ -86,8 +86,15 @@ std::string render_print(const Options& o, std::ostream& err) {
 int run_check(const Options& o, std::ostream& out) {
   Derivation d = derive_model_file(o.model_path, parse_overrides(o.sets));
   CheckReport r = check(d, o.points);
-  out << format_check_report(*d.model, r) << std::flush;
-  return r.identical() ? exit_ok : exit_check_failed;
+  out << format_check_report(*d.model, r);
+  bool bonds_agree = true;
+  if (d.bonds) {
+    std::string report;
+    bonds_agree = check_bonds(d, report);
+    out << report;
+  }
+  out << std::flush;
+  return r.identical() && bonds_agree ? exit_ok : exit_check_failed;
 }
 
 }  // namespace

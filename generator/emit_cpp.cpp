@@ -185,7 +185,7 @@ std::vector<EmittedFile> emit_model(const Derivation& d, const std::string& bann
   const Model& m = *d.model;
   const SymbolTable& s = *d.symbols;
   if (!d.newton.full_system)
-    throw unsupported({m.file, 0, 0}, "emitting a model with massless coordinates or springs without points");
+    throw unsupported({m.file, 0, 0}, "emitting a model with massless coordinates, springs without points or bonds");
   require_identifier(m.name, "model name", {m.file, 0, 0});
   for (const auto& p : m.parameters) require_identifier(p.name, "parameter name", p.loc);
   for (const auto& p : m.derived) require_identifier(p.name, "derived parameter name", p.loc);

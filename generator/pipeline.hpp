@@ -39,6 +39,10 @@ Derivation derive_model(Model model, const std::map<std::string, GiNaC::numeric>
 // The two-route check of a derivation.
 CheckReport check(const Derivation& d, int points = 3);
 
+// For a model with bonds: W^T E W, W^T D W, W^T U W and W^T F (eq 3.1) compared with the
+// generalized Lagrange matrices; `report` is a few lines for 'eomc check'. True when all agree.
+bool check_bonds(const Derivation& d, std::string& report);
+
 // Refuses a derivation whose routes disagree: ModelError with exit code 4 that points at
 // 'eomc check'. Commands that offer --skip-check call it unless told not to.
 void require_identical_routes(const Derivation& d, int points = 3);

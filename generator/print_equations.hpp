@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "bonds.hpp"
 #include "linear_system.hpp"
 #include "model_ir.hpp"
 
@@ -28,11 +29,23 @@ std::string appendix_c_listing(const SolvedSystem& s);
 // same layout: "FORCE i" then "1.0 NAME =+(coef)X.. ...".
 std::string interaction_listing(const SolvedSystem& s, const std::vector<std::string>& names, const GiNaC::matrix& Z);
 
-// Symbolic M, C, K and input matrices (nonzero entries), as a LaTeX document body or Markdown.
-std::string latex_matrices(const Model& model, const LinearSystem& sys);
-std::string markdown_matrices(const Model& model, const LinearSystem& sys);
+// Symbolic M, C, K and input matrices (nonzero entries), as a LaTeX document body or Markdown;
+// for a model with bonds also its bonds, W and the geometric E, D, U, F (print_bonds.cpp).
+std::string latex_matrices(const Model& model, const LinearSystem& sys, const BondReduction* bonds = nullptr);
+std::string markdown_matrices(const Model& model, const LinearSystem& sys, const BondReduction* bonds = nullptr);
 
-// Numeric M, C, K, input matrices and G with names of every row and column.
-std::string json_matrices(const Model& model, const SolvedSystem& s);
+// Numeric M, C, K, input matrices and G with names of every row and column (and the bonds').
+std::string json_matrices(const Model& model, const SolvedSystem& s, const BondReduction* bonds = nullptr);
+
+// The bond sections of those documents (print_bonds.cpp).
+std::string latex_bonds(const BondReduction& b);
+std::string markdown_bonds(const BondReduction& b);
+std::string json_bonds(const BondReduction& b);  // ',\n  "bonds": {...}\n' members of the top object
+
+// Rendering helpers shared by the printers.
+std::string latex(const GiNaC::ex& e);
+std::string plain(const GiNaC::ex& e);
+std::string tex_name(const std::string& name);
+std::string json_matrix(const GiNaC::matrix& m, const std::string& indent);  // numeric entries
 
 }  // namespace eomc

@@ -251,7 +251,7 @@ std::string format_check_report(const Model& model, const CheckReport& r) {
   std::string out = fmt::format("eomc check {}: {} coordinates, {} interaction forces and moments\n", model.file, r.coordinates, r.interactions);
   out += fmt::format("  symbolic: {} entries of M, C, K, B_y, B_ydot, B_F compared as rational functions of the parameters\n", r.entries_compared);
   out += fmt::format("  numeric:  G compared exactly at {} random rational parameter points ({} entries){}\n", r.points, r.g_entries_compared,
-                     r.full_system ? "" : "; the Newton-Euler G is the projected system's (massless coordinates or springs without points: no interaction-force system)");
+                     r.full_system ? "" : "; the Newton-Euler G is the projected system's (massless coordinates, springs without points or bonds: no interaction-force system)");
   if (r.identical()) {
     out += "  result:   identical: the Lagrange and Newton-Euler routes give the same equations of motion\n";
     if (!r.geometry.empty()) internal_bug("geometry mismatch without a difference");

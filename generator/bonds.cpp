@@ -338,44 +338,50 @@ std::vector<RigidMotion> rigid_motions(const SymbolTable& sym, const Kinematics&
   std::vector<RigidMotion> out;
   for (const auto& body : model.bodies)
     if (!body.position) return out;
-  // Unknown coordinate values c_j; each body's translation must be t + theta x position and its
-  // rotation theta.
-  GiNaC::lst unknowns;
-  std::vector<GiNaC::symbol> c(n);
-  for (size_t j = 0; j < n; ++j) unknowns.append(c[j]);
-  GiNaC::exmap to_c;
-  for (size_t j = 0; j < n; ++j) to_c[sym.x(j)] = c[j];
+  // Each body's translation must be t + theta x position and its rotation theta: a linear
+  // system A c = rhs for the coordinate values c (overdetermined when bonds were eliminated).
   static const char* const names[6] = {"translation X", "translation Y", "translation Z", "rotation X", "rotation Y", "rotation Z"};
-  for (int k = 0; k < 6; ++k) {
-    Vec3 t{0, 0, 0}, theta{0, 0, 0};
-    if (k < 3) t[k] = 1;
-    else theta[k - 3] = 1;
-    GiNaC::lst eqs;
-    for (const auto& body : model.bodies) {
-      const auto& bm = kin.body(body.name);
-      Vec3 pos;
-      for (int i = 0; i < 3; ++i) pos[i] = sym.parse((*body.position)[i], scope_parameters, "body '" + body.name + "' position");
-      Vec3 u = cross(theta, pos);
-      for (int i = 0; i < 3; ++i) {
-        eqs.append(bm.translation[i].subs(to_c) == t[i] + u[i]);
-        eqs.append(bm.rotation[i].subs(to_c) == theta[i]);
+  const unsigned rows = static_cast<unsigned>(6 * model.bodies.size());
+  GiNaC::matrix A(rows, static_cast<unsigned>(n)), rhs(rows, 6);
+  GiNaC::matrix vars(static_cast<unsigned>(n), 1);
+  for (unsigned j = 0; j < n; ++j) vars(j, 0) = GiNaC::symbol();
+  unsigned row = 0;
+  for (const auto& body : model.bodies) {
+    const auto& bm = kin.body(body.name);
+    Vec3 pos;
+    for (int i = 0; i < 3; ++i) pos[i] = sym.parse((*body.position)[i], scope_parameters, "body '" + body.name + "' position");
+    for (int i = 0; i < 6; ++i, ++row) {
+      const ex& motion = i < 3 ? bm.translation[i] : bm.rotation[i - 3];
+      // Down to plain parameters: consistency may hold only through a definition (d2 = d - d1).
+      for (unsigned j = 0; j < n; ++j) A(row, j) = sym.without_derived(linear_coefficient(motion, sym.x(j))).normal();
+      for (int k = 0; k < 6; ++k) {
+        Vec3 t{0, 0, 0}, theta{0, 0, 0};
+        if (k < 3) t[k] = 1;
+        else theta[k - 3] = 1;
+        Vec3 u = cross(theta, pos);
+        rhs(row, k) = sym.without_derived(i < 3 ? t[i] + u[i] : theta[i - 3]).normal();
       }
     }
-    ex sol;
+  }
+  // Each motion on its own: a planar model has only the in-plane ones.
+  for (int k = 0; k < 6; ++k) {
+    GiNaC::matrix b(rows, 1), x(static_cast<unsigned>(n), 1);
+    for (unsigned i = 0; i < rows; ++i) b(i, 0) = rhs(i, k);
+    for (unsigned j = 0; j < n; ++j) x(j, 0) = vars(j, 0);
+    GiNaC::matrix sol;
     try {
-      sol = GiNaC::lsolve(eqs, unknowns);
+      sol = A.solve(x, b);
     } catch (const std::exception&) {
-      return {};
+      continue;  // the coordinates cannot express this motion (planar model, a body tied to ground)
     }
-    if (sol.nops() != n) return {};
     RigidMotion r{names[k], {}};
-    for (size_t j = 0; j < n; ++j) {
-      ex v = sol.op(j).rhs();
-      for (size_t i = 0; i < n; ++i)
-        if (v.has(c[i])) return {};  // the coordinates do not fix this motion
-      r.values.push_back(v.normal());
+    bool fixed = true;
+    for (unsigned j = 0; j < n; ++j) {
+      ex v = sol(j, 0).normal();
+      for (unsigned i = 0; i < n; ++i) fixed = fixed && !v.has(vars(i, 0));
+      r.values.push_back(v);
     }
-    out.push_back(std::move(r));
+    if (fixed) out.push_back(std::move(r));
   }
   return out;
 }

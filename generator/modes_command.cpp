@@ -32,6 +32,10 @@ ModesReport analyse_modes(const Derivation& d, double zero_tolerance) {
     parts.push_back(to_eigen(m));
   }
   for (const auto& mode : r.modes.undamped) r.energy.push_back(rt::energy_shares(mode.shape, parts));
+  Eigen::MatrixXd zero(static_cast<Eigen::Index>(r.coordinates.size()), r.modes.zero_modes);
+  for (int k = 0, c = 0; k < static_cast<int>(r.modes.undamped.size()); ++k)
+    if (r.modes.undamped[k].zero_mode) zero.col(c++) = r.modes.undamped[k].shape;
+  r.zero_names = name_zero_modes(d, to_eigen(d.solved.K), zero);
   return r;
 }
 
@@ -39,6 +43,16 @@ std::string format_modes(const Model& model, const ModesReport& r) {
   std::string out = fmt::format("eomc modes {}{}: {} coordinates, {} zero mode(s) (|w^2| <= {:g} x max |w^2|), residual {:.1e}\n",
                                 model.file, r.case_name.empty() ? "" : " [" + r.case_name + "]", r.coordinates.size(),
                                 r.modes.zero_modes, r.modes.zero_tolerance, r.modes.residual);
+  if (r.zero_names.known && r.modes.zero_modes > 0) {
+    auto list = [](const std::vector<std::string>& v) {
+      std::string s;
+      for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+      return s.empty() ? std::string("none") : s;
+    };
+    out += fmt::format("zero modes: {} rigid-body ({}), {} stiffness-free ({}){}\n", r.zero_names.rigid.size(), list(r.zero_names.rigid),
+                       r.zero_names.stiffness_free.size(), list(r.zero_names.stiffness_free),
+                       r.zero_names.unexplained > 0 ? fmt::format(", {} unnamed (a mechanism)", r.zero_names.unexplained) : "");
+  }
   out += "\nundamped modes (K v = w^2 M v, v mass-normalized)\n";
   out += fmt::format("{:>4}  {:>12}  {:<40}  {}\n", "mode", "f (Hz)", "largest components of v", "kinetic energy by body");
   for (size_t j = 0; j < r.modes.undamped.size(); ++j) {
@@ -97,6 +111,9 @@ std::string damped_csv(const ModesReport& r) {
 std::string modes_json(const Model& model, const ModesReport& r) {
   std::string out = fmt::format("{{\n  \"model\": {},\n  \"case\": {},\n  \"zero_tolerance\": {},\n  \"zero_modes\": {},\n  \"residual\": {},\n",
                                 json_string(model.name), json_string(r.case_name), r.modes.zero_tolerance, r.modes.zero_modes, r.modes.residual);
+  if (r.zero_names.known)
+    out += fmt::format("  \"rigid_body_modes\": {},\n  \"stiffness_free_modes\": {},\n", json_names(r.zero_names.rigid),
+                       json_names(r.zero_names.stiffness_free));
   out += fmt::format("  \"coordinates\": {},\n  \"bodies\": {},\n  \"undamped\": [\n", json_names(r.coordinates), json_names(r.bodies));
   for (size_t j = 0; j < r.modes.undamped.size(); ++j) {
     const auto& m = r.modes.undamped[j];

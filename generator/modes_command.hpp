@@ -9,6 +9,7 @@
 
 #include "eomc/modal_analysis.hpp"
 #include "pipeline.hpp"
+#include "zero_modes.hpp"
 
 namespace eomc {
 
@@ -24,6 +25,7 @@ struct ModesReport {
   rt::ModalResult modes;
   std::vector<std::string> coordinates, bodies;
   std::vector<std::vector<double>> energy;  // per undamped mode, per body
+  ZeroModeNames zero_names;                 // rigid-body and stiffness-free zero modes
 };
 
 // The modal analysis of a derivation at its parameter values (body shares from the

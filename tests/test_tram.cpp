@@ -1,6 +1,7 @@
 // The tram bogie (issue 6): bonds and W, the paper's E and U entry by entry, the force vector
 // 3.11, the rigid-body argument for the misprints, and the bogie's modes.
 #include <algorithm>
+#include <iostream>
 #include <set>
 
 #include <Eigen/Dense>
@@ -330,6 +331,88 @@ TEST(Bonds, BondEquationsMustBeHomogeneousLinearAndKnown) {
   CliResult ok = check_text("lock", base + "equations = [{ name = \"lock\", equation = \"th_b = th_a\" }]\n");
   EXPECT_EQ(ok.code, 0) << ok.err;
   EXPECT_NE(ok.out.find("bonds: 4 equations of rank 3 (redundant: hinge.y); 6 geometric -> 3 generalized"), std::string::npos) << ok.out;
+}
+
+}  // namespace
+
+namespace {
+
+using namespace eomc::testing;
+
+std::vector<double> elastic_frequencies(const eomc::ModesReport& r) {
+  std::vector<double> f;
+  for (const auto& m : r.modes.undamped)
+    if (!m.zero_mode) f.push_back(m.frequency_hz);
+  return f;
+}
+
+// The brief: W^T U W has the 6 rigid-body motions plus the stiffness-free bolster pitch and the
+// two wheelset spins in its null space; eomc counts and names them.
+TEST(TramModes, NineZeroModesAreTheRigidMotionsTheBolsterPitchAndTheWheelsetSpins) {
+  auto r = eomc::analyse_modes(tram(), 1e-10);
+  EXPECT_EQ(r.modes.zero_modes, 9);
+  ASSERT_TRUE(r.zero_names.known);
+  EXPECT_EQ(r.zero_names.rigid.size(), 6u);
+  EXPECT_EQ(r.zero_names.stiffness_free, (std::vector<std::string>{"phiy_B", "phiy_1", "phiy_2"}));
+  EXPECT_EQ(r.zero_names.unexplained, 0);
+  CliResult cli = run({"modes", source_path("models/tram.toml")});
+  EXPECT_NE(cli.out.find("zero modes: 6 rigid-body (translation X, translation Y, translation Z, rotation X, rotation Y, rotation Z), "
+                         "3 stiffness-free (phiy_B, phiy_1, phiy_2)"),
+            std::string::npos)
+      << cli.out.substr(0, 400);
+}
+
+// The frequencies are physics, not parametrization: eq 2.7 literally (phix_L as the 7th frame
+// coordinate) and eomc's own choice give the same 14 elastic frequencies as phiy_L (to 1e-9,
+// the eigensolver's relative accuracy on these well-separated modes).
+TEST(TramModes, FrequenciesDoNotDependOnTheChoiceOfGeneralizedCoordinates) {
+  auto reference = elastic_frequencies(eomc::analyse_modes(tram(), 1e-10));
+  ASSERT_EQ(reference.size(), 14u);
+  eomc::Model literal = eomc::load_model(source_path("models/tram.toml"));
+  std::replace(literal.bonds->generalized.begin(), literal.bonds->generalized.end(), std::string("phiy_L"), std::string("phix_L"));
+  eomc::Model chosen = eomc::load_model(source_path("models/tram.toml"));
+  chosen.bonds->generalized.clear();
+  for (eomc::Model* m : {&literal, &chosen}) {
+    eomc::Derivation d = eomc::derive_model(*m);
+    auto f = elastic_frequencies(eomc::analyse_modes(d, 1e-10));
+    ASSERT_EQ(f.size(), reference.size());
+    for (size_t i = 0; i < f.size(); ++i) EXPECT_NEAR(f[i], reference[i], 1e-9 * reference[i]) << "mode " << i + 1;
+  }
+  // With phix_L the z_L row no longer has the k3, k4 form of eq 3.10 (it has no phiy_L column).
+  eomc::Derivation d = eomc::derive_model(literal);
+  const auto& g = d.bonds->generalized;
+  EXPECT_EQ(std::find(g.begin(), g.end(), "phiy_L"), g.end());
+}
+
+// Bounce, pitch and roll of the frame: the elastic modes whose kinetic energy is most in the
+// frame's z, pitch and roll (v_j (M v)_j over the frame-half coordinates z_P, phiy_P, phix_P).
+TEST(TramModes, BouncePitchAndRollAreDistinctElasticModes) {
+  const auto& d = tram();
+  auto r = eomc::analyse_modes(d, 1e-10);
+  Eigen::MatrixXd M = eomc::to_eigen(d.solved.M);
+  auto index = [&](const std::string& c) {
+    return static_cast<Eigen::Index>(std::find(r.coordinates.begin(), r.coordinates.end(), c) - r.coordinates.begin());
+  };
+  auto dominant = [&](const std::string& c) {
+    size_t best = 0;
+    double share = -1;
+    for (size_t k = 0; k < r.modes.undamped.size(); ++k) {
+      const auto& m = r.modes.undamped[k];
+      if (m.zero_mode) continue;
+      double s = m.shape[index(c)] * (M * m.shape)[index(c)];
+      if (s > share) share = s, best = k;
+    }
+    return std::make_pair(best, share);
+  };
+  auto [bounce, sb] = dominant("z_P");
+  auto [pitch, sp] = dominant("phiy_P");
+  auto [roll, sr] = dominant("phix_P");
+  EXPECT_NE(bounce, pitch);
+  EXPECT_NE(pitch, roll);
+  EXPECT_NE(bounce, roll);
+  for (double s : {sb, sp, sr}) EXPECT_GT(s, 0.05);
+  std::cout << "tram bogie: bounce " << r.modes.undamped[bounce].frequency_hz << " Hz, pitch " << r.modes.undamped[pitch].frequency_hz
+            << " Hz, roll " << r.modes.undamped[roll].frequency_hz << " Hz\n";
 }
 
 }  // namespace

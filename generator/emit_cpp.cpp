@@ -184,8 +184,6 @@ std::string state_or_input(size_t col, size_t n2) {
 std::vector<EmittedFile> emit_model(const Derivation& d, const std::string& banner_path, const std::string& model_bytes) {
   const Model& m = *d.model;
   const SymbolTable& s = *d.symbols;
-  if (!d.newton.full_system)
-    throw unsupported({m.file, 0, 0}, "emitting a model with massless coordinates, springs without points or bonds");
   require_identifier(m.name, "model name", {m.file, 0, 0});
   for (const auto& p : m.parameters) require_identifier(p.name, "parameter name", p.loc);
   for (const auto& p : m.derived) require_identifier(p.name, "derived parameter name", p.loc);
@@ -196,7 +194,11 @@ std::vector<EmittedFile> emit_model(const Derivation& d, const std::string& bann
     if (!std::regex_match(p.exact_value, number)) internal_bug("parameter value is not a plain number: " + p.exact_value);
   }
 
-  const size_t n = s.n_coordinates(), ny = s.road().size(), nf = s.loads().size();
+  // The emitted state is the dynamic coordinates: massless ones are condensed in update() as in
+  // solve.cpp (K_red = K_dd - K_dc K_cc^-1 K_cd), so the solver matches the derivation exactly.
+  const size_t n = d.solved.coordinates.size(), ny = s.road().size(), nf = s.loads().size();
+  std::vector<size_t> dynamic, condensed;
+  for (size_t i = 0; i < m.coordinates.size(); ++i) (m.coordinates[i].massless ? condensed : dynamic).push_back(i);
   const size_t n2 = 2 * n, nu = 2 * ny + nf;
   const std::string ns = m.name;
   const std::string hash = fnv1a64(model_bytes);
@@ -204,10 +206,21 @@ std::vector<EmittedFile> emit_model(const Derivation& d, const std::string& bann
 
   // Sparsity of the solved system and of the outputs, from exact solutions at two points.
   GiNaC::exmap random = random_parameter_point(s, 0);
-  SolvedSystem at_random = solve_accelerations(d.lagrange, random, {m.file, 0, 0});
+  std::vector<SourceLoc> locs;
+  std::vector<bool> massless;
+  for (const auto& co : m.coordinates) {
+    locs.push_back(co.loc);
+    massless.push_back(co.massless);
+  }
+  SolvedSystem at_random = solve_accelerations(d.lagrange, random, {m.file, 0, 0}, locs, massless);
   auto g_pattern = pattern(d.solved.G, at_random.G);
-  SolvedInteractions z0 = solve_interactions(s, d.newton.interactions, s.parameter_values());
-  SolvedInteractions z1 = solve_interactions(s, d.newton.interactions, random);
+  // Outputs: the interaction forces, when the Newton-Euler route formed their system (not with
+  // massless coordinates, springs without points or bonds).
+  SolvedInteractions z0, z1;
+  if (d.newton.full_system) {
+    z0 = solve_interactions(s, d.newton.interactions, s.parameter_values());
+    z1 = solve_interactions(s, d.newton.interactions, random);
+  }
   auto z_pattern = pattern(z0.Z, z1.Z);
   const size_t n_out = z0.n_interactions;
 
@@ -247,7 +260,7 @@ std::vector<EmittedFile> emit_model(const Derivation& d, const std::string& bann
   for (const auto& y : s.road_names()) input_names.push_back(y);
   for (const auto& y : s.road_names()) input_names.push_back(y + "_dot");
   for (const auto& f : s.load_names()) input_names.push_back(f);
-  h += name_array("kCoordinateNames", s.coordinate_names());
+  h += name_array("kCoordinateNames", d.solved.coordinates);
   h += name_array("kInputNames", input_names);
   h += name_array("kOutputNames", std::vector<std::string>(z0.unknowns.begin(), z0.unknowns.begin() + static_cast<long>(n_out)));
   h += "\n  explicit System(const Params& p = Params{});\n";
@@ -273,7 +286,8 @@ std::vector<EmittedFile> emit_model(const Derivation& d, const std::string& bann
 
   // ---- source ----
   std::string c = banner;
-  c += fmt::format("#include \"{}.hpp\"\n\n#include <cmath>\n\nnamespace eomc::generated::{} {{\n\n", ns, ns);
+  c += fmt::format("#include \"{}.hpp\"\n\n#include <cmath>\n{}\nnamespace eomc::generated::{} {{\n\n", ns,
+                   condensed.empty() ? "" : "#include <vector>\n", ns);
   c += "System::System(const Params& p) : params_(p) { update(); }\n\n";
   c += "void System::update() {\n  const Params& p = params_;\n";
   std::string body;
@@ -303,6 +317,21 @@ std::vector<EmittedFile> emit_model(const Derivation& d, const std::string& bann
   body += assign("By", L.B_road);
   body += assign("Byd", L.B_road_rate);
   body += assign("BF", L.B_load);
+  if (!condensed.empty()) {
+    auto list = [](const std::vector<size_t>& v) {
+      std::string out;
+      for (size_t i : v) out += fmt::format("{}{}", out.empty() ? "" : ", ", i);
+      return out;
+    };
+    body += "  // Static condensation of the massless coordinates (they carry no damping: eomc checks).\n";
+    body += fmt::format("  const std::vector<int> dyn{{{}}}, con{{{}}};\n", list(dynamic), list(condensed));
+    body += "  const Eigen::MatrixXd T = K(dyn, con) * K(con, con).fullPivLu().inverse();  // K_dc K_cc^-1\n";
+    body += "  By = (By(dyn, Eigen::all) - T * By(con, Eigen::all)).eval();\n";
+    body += "  BF = (BF(dyn, Eigen::all) - T * BF(con, Eigen::all)).eval();\n";
+    body += "  Byd = Byd(dyn, Eigen::all).eval();\n";
+    body += "  K = (K(dyn, dyn) - T * K(con, dyn)).eval();\n";
+    body += "  M = M(dyn, dyn).eval();\n  C = C(dyn, dyn).eval();\n";
+  }
   body += fmt::format("  Eigen::MatrixXd rhs({}, {});\n  rhs << -K, -C, By, Byd, BF;\n", n, n2 + nu);
   body += "  const Eigen::MatrixXd G = M.ldlt().solve(rhs);  // M is symmetric positive definite\n";
   body += fmt::format("  A_ = Eigen::MatrixXd::Zero({}, {});\n  B_ = Eigen::MatrixXd::Zero({}, {});\n", n2, n2, n2, nu);
@@ -312,10 +341,12 @@ std::vector<EmittedFile> emit_model(const Derivation& d, const std::string& bann
   for (size_t i = 0; i < n; ++i)
     for (size_t j = 0; j < n2 + nu; ++j)
       if (g_pattern[i][j]) body += fmt::format("  g_[{}] = G({}, {});\n", k++, i, j);
-  body += "  // Interaction forces: E z = H w (thesis eqs 97-98), solved once.\n";
-  body += assign("E", d.newton.interactions.E);
-  body += assign("H", d.newton.interactions.H);
-  body += "  const Eigen::MatrixXd Z = E.partialPivLu().solve(H);\n";
+  if (d.newton.full_system) {
+    body += "  // Interaction forces: E z = H w (thesis eqs 97-98), solved once.\n";
+    body += assign("E", d.newton.interactions.E);
+    body += assign("H", d.newton.interactions.H);
+    body += "  const Eigen::MatrixXd Z = E.partialPivLu().solve(H);\n";
+  }
   k = 0;
   for (size_t i = 0; i < n_out; ++i)
     for (size_t j = 0; j < n2 + nu; ++j)

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <random>
 
+#include "compile_model.hpp"
 #include "emit_cpp.hpp"
 #include "model_error.hpp"
 #include "pipeline.hpp"
@@ -121,5 +122,39 @@ TEST(Emitter, HostileNamesAndExpressionsAreRefused) {
   EXPECT_EQ(header.find("#include </etc/passwd>"), std::string::npos);
   EXPECT_NE(header.find("\\012\\043include \\074/etc/passwd\\076"), std::string::npos) << header.substr(0, 2000);
 }
+
+}  // namespace
+
+namespace {
+
+using namespace eomc::testing;
+
+// Emitted solvers of a model with massless coordinates (the shuttle: 14 condensed in the
+// emitted update()) and of a model with bonds (the tram, in its 23 generalized coordinates),
+// compiled on the fly: the state matrices equal the exact derivation's G (1e-9 relative: the
+// shuttle's condensation inverts K_cc in double precision, entries span ~1e9).
+class CompiledSolver : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(CompiledSolver, StateMatricesEqualTheExactDerivation) {
+  auto dir = scratch_dir(std::string("compiled-") + GetParam());
+  setenv("EOMC_CACHE_DIR", (dir / "cache").c_str(), 1);
+  std::string path = source_path(std::string("models/") + GetParam() + ".toml");
+  auto d = eomc::derive_model_file(path);
+  std::ostringstream log;
+  auto model = eomc::compile_and_load(d, path, read_file(path), log);
+  ASSERT_TRUE(model);
+  const Eigen::Index n = static_cast<Eigen::Index>(d.solved.coordinates.size());
+  ASSERT_EQ(model->n_coordinates(), n);
+  for (Eigen::Index i = 0; i < n; ++i) EXPECT_EQ(model->coordinate_name(static_cast<int>(i)), d.solved.coordinates[static_cast<size_t>(i)]);
+  Eigen::MatrixXd G = eomc::to_eigen(d.solved.G);
+  EXPECT_LT(relative_difference(model->A().bottomRows(n), G.leftCols(2 * n)), 1e-9);
+  ASSERT_EQ(model->B().cols(), G.cols() - 2 * n);
+  if (G.cols() > 2 * n) {  // the shuttle has no inputs
+    EXPECT_LT(relative_difference(model->B().bottomRows(n), G.rightCols(G.cols() - 2 * n)), 1e-9);
+  }
+  EXPECT_EQ(model->n_outputs(), 0);  // no interaction-force system for these models
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, CompiledSolver, ::testing::Values("shuttle", "tram"));
 
 }  // namespace

@@ -1,4 +1,4 @@
-// Benchmarks: deriving and checking the tractor, and how the Newton-Euler Gauss-Jordan
+// Benchmarks: deriving and checking the tractor, the tram's bond stage, and how the Newton-Euler Gauss-Jordan
 // elimination grows with model size (a cantilever of N lumped masses on N beam sections).
 #include <benchmark/benchmark.h>
 
@@ -21,6 +21,22 @@ void BM_CheckTractor(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(eomc::check(d, 3));
 }
 BENCHMARK(BM_CheckTractor)->Unit(benchmark::kMillisecond);
+
+// The tram bogie: the bond stage alone (geometric derivation of E, D, U, F, bond rows and the
+// exact elimination to W) against the whole derivation (bond stage, then both routes in the 23
+// generalized coordinates and the solve).
+std::string tram_path() { return std::string(EOMC_SOURCE_DIR) + "/models/tram.toml"; }
+
+void BM_TramBondStage(benchmark::State& state) {
+  eomc::Model m = eomc::load_model(tram_path());
+  for (auto _ : state) benchmark::DoNotOptimize(eomc::reduce_bonds(m, {}));
+}
+BENCHMARK(BM_TramBondStage)->Unit(benchmark::kMillisecond);
+
+void BM_DeriveTram(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(eomc::derive_model_file(tram_path()));
+}
+BENCHMARK(BM_DeriveTram)->Unit(benchmark::kMillisecond);
 
 // A cantilever along +X discretized into n massless sections with a lumped mass at each node:
 // 2 coordinates (w, theta) and 12 + 3 interaction unknowns per node.

@@ -77,7 +77,7 @@ std::string render_print(const Options& o, std::ostream& err) {
   }
   if (o.format == "appendix-c") return appendix_c_listing(d.solved);
   if (o.format == "latex") return latex_matrices(*d.model, d.lagrange, d.bonds.get());
-  if (o.format == "markdown") return markdown_matrices(*d.model, d.lagrange, d.bonds.get());
+  if (o.format == "markdown") return markdown_matrices(*d.model, d.lagrange, d.symbols->parameter_values(), d.bonds.get());
   if (o.format == "json") return json_matrices(*d.model, d.solved, d.bonds.get());
   internal_bug("unhandled format " + o.format);
 }

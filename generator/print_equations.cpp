@@ -171,11 +171,11 @@ std::string latex_matrices(const Model& model, const LinearSystem& sys, const Bo
   return out + "\\end{document}\n";
 }
 
-std::string markdown_matrices(const Model& model, const LinearSystem& sys, const BondReduction* bonds) {
+std::string markdown_matrices(const Model& model, const LinearSystem& sys, const GiNaC::exmap& values, const BondReduction* bonds) {
   std::string out = fmt::format("# Equations of motion of {}\n\n", model.name);
   if (!model.title.empty()) out += model.title + "\n\n";
   out += fmt::format("Derived by eomc ({} route) from `{}`: M q'' + C q' + K q = B_y y + B_ydot y' + B_F F.\n", sys.route, model.file);
-  out += "Nonzero entries; the row is the equation of the coordinate.\n\n";
+  out += "Nonzero entries (symbolic, and the value at the model's parameters); the row is the equation of the coordinate.\n\n";
   for (const auto& nm : matrices_of(sys)) {
     out += fmt::format("## {}: {}\n\n", nm.name, nm.meaning);
     std::string rows;
@@ -183,9 +183,10 @@ std::string markdown_matrices(const Model& model, const LinearSystem& sys, const
       for (unsigned j = 0; j < nm.m->cols(); ++j) {
         const GiNaC::ex& e = (*nm.m)(i, j);
         if (e.is_zero()) continue;
-        rows += fmt::format("| {} | {}{} | `{}` |\n", sys.coordinates[i], (*nm.cols)[j], nm.col_suffix, plain(e));
+        rows += fmt::format("| {} | {}{} | `{}` | {:.6g} |\n", sys.coordinates[i], (*nm.cols)[j], nm.col_suffix, plain(e),
+                            to_double(e.subs(values)));
       }
-    out += rows.empty() ? "All entries are zero.\n\n" : "| row | column | entry |\n|---|---|---|\n" + rows + "\n";
+    out += rows.empty() ? "All entries are zero.\n\n" : "| row | column | entry | value |\n|---|---|---|---|\n" + rows + "\n";
   }
   if (bonds) out += markdown_bonds(*bonds);
   return out;

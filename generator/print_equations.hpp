@@ -32,7 +32,8 @@ std::string interaction_listing(const SolvedSystem& s, const std::vector<std::st
 // Symbolic M, C, K and input matrices (nonzero entries), as a LaTeX document body or Markdown;
 // for a model with bonds also its bonds, W and the geometric E, D, U, F (print_bonds.cpp).
 std::string latex_matrices(const Model& model, const LinearSystem& sys, const BondReduction* bonds = nullptr);
-std::string markdown_matrices(const Model& model, const LinearSystem& sys, const BondReduction* bonds = nullptr);
+std::string markdown_matrices(const Model& model, const LinearSystem& sys, const GiNaC::exmap& values,
+                              const BondReduction* bonds = nullptr);
 
 // Numeric M, C, K, input matrices and G with names of every row and column (and the bonds').
 std::string json_matrices(const Model& model, const SolvedSystem& s, const BondReduction* bonds = nullptr);

@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "bonds.hpp"
 #include "load_model.hpp"
@@ -413,6 +414,39 @@ TEST(TramModes, BouncePitchAndRollAreDistinctElasticModes) {
   for (double s : {sb, sp, sr}) EXPECT_GT(s, 0.05);
   std::cout << "tram bogie: bounce " << r.modes.undamped[bounce].frequency_hz << " Hz, pitch " << r.modes.undamped[pitch].frequency_hz
             << " Hz, roll " << r.modes.undamped[roll].frequency_hz << " Hz\n";
+}
+
+}  // namespace
+
+namespace {
+
+using namespace eomc::testing;
+
+// print shows the bonds, W and the geometric matrices symbolically and at the parameters, then
+// the generalized matrices. u(1,24) = kx1 d/2 = 6e6 * 1.9/2 = 5.7e6 N (the paper's misprinted sign corrected).
+TEST(TramPrint, MarkdownAndJsonShowWAndTheGeometricMatrices) {
+  CliResult md = run({"print", source_path("models/tram.toml"), "--format", "markdown", "--skip-check"});
+  ASSERT_EQ(md.code, 0) << md.err;
+  EXPECT_NE(md.out.find("30 geometric coordinates, 8 bond equations of rank 7, 23 generalized coordinates: x = W x_q."), std::string::npos);
+  EXPECT_NE(md.out.find("Redundant bonds (they follow from the others): joint_B.y."), std::string::npos);
+  size_t u = md.out.find("## U: potential energy matrix");
+  ASSERT_NE(u, std::string::npos);
+  size_t row = md.out.find("| 1 x_P | 24 phiz_1 | `", u);
+  ASSERT_NE(row, std::string::npos);
+  std::string line = md.out.substr(row, md.out.find('\n', row) - row);
+  EXPECT_NE(line.find("| 5.7e+06 |"), std::string::npos) << line;
+  EXPECT_NE(md.out.find("| z_L | phiy_L | `"), std::string::npos);
+  EXPECT_NE(md.out.find("## K: stiffness matrix"), std::string::npos);
+  CliResult js = run({"print", source_path("models/tram.toml"), "--format", "json", "--skip-check"});
+  ASSERT_EQ(js.code, 0) << js.err;
+  auto j = nlohmann::json::parse(js.out);
+  EXPECT_EQ(j["bonds"]["rank"].get<int>(), 7);
+  EXPECT_DOUBLE_EQ(j["bonds"]["U"]["values"][0][23].get<double>(), 5.7e6);
+  EXPECT_EQ(j["bonds"]["W"]["columns"].size(), 23u);
+  EXPECT_EQ(j["coordinates"].size(), 23u);
+  // Generalized K(z_P, z_P): the four primary z springs through W plus both secondary z springs
+  // (z_L = z_P + ...): 4 kz1 + 2 kz2 = 5e6 N/m.
+  EXPECT_DOUBLE_EQ(j["K"]["values"][2][2].get<double>(), 4 * 1.0e6 + 2 * 5.0e5);
 }
 
 }  // namespace

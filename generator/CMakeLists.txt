@@ -14,6 +14,7 @@ add_library(eomc_generator STATIC
   solve.cpp
   print_equations.cpp
   pipeline.cpp
+  conditions.cpp
   scenario.cpp
   emit_cpp.cpp
   compile_model.cpp

@@ -137,8 +137,9 @@ class ModelBuilder {
       claim_symbol(d.name, d.loc, "derived parameter");
       std::string where = fmt::format("derived parameter '{}'", d.name);
       if (auto t = v->as_table()) {
-        r_.only_keys(*t, {"expr", "unit", "description", "tex"}, where);
+        r_.only_keys(*t, {"expr", "unit", "description", "tex", "when"}, where);
         d.expr = r_.expr_of(r_.need(*t, "expr", where, d.loc), where);
+        d.when = r_.opt_expr(*t, "when", where);
         d.unit = r_.opt_string(*t, "unit", where);
         d.description = r_.opt_string(*t, "description", where);
         d.tex = r_.opt_string(*t, "tex", where);
@@ -161,7 +162,8 @@ class ModelBuilder {
       if (auto s = v->as_string()) {
         c.description = s->get();
       } else if (auto t = v->as_table()) {
-        r_.only_keys(*t, {"description", "unit", "tex", "massless"}, where);
+        r_.only_keys(*t, {"description", "unit", "tex", "massless", "when"}, where);
+        c.when = r_.opt_expr(*t, "when", where);
         c.description = r_.opt_string(*t, "description", where);
         c.unit = r_.opt_string(*t, "unit", where);
         c.tex = r_.opt_string(*t, "tex", where);
@@ -211,7 +213,7 @@ class ModelBuilder {
       Body b;
       b.loc = r_.loc(n);
       r_.only_keys(t, {"name", "description", "mass", "inertia", "inertia_products", "translation",
-                       "rotation", "points"},
+                       "rotation", "points", "when"},
                    "a body");
       b.name = r_.string_of(r_.need(t, "name", "a body", b.loc), "body name");
       b.loc = r_.loc(*t.get("name"));
@@ -220,6 +222,7 @@ class ModelBuilder {
       if (!names.insert(b.name).second) r_.fail(b.loc, fmt::format("duplicate body name '{}'", b.name));
       std::string where = fmt::format("body '{}'", b.name);
       b.description = r_.opt_string(t, "description", where);
+      b.when = r_.opt_expr(t, "when", where);
       b.mass = r_.expr_of(r_.need(t, "mass", where, b.loc), where + " mass");
       b.inertia = r_.vec3_of(r_.need(t, "inertia", where, b.loc), where + " inertia");
       if (const toml::node* ip = t.get("inertia_products"))
@@ -269,6 +272,7 @@ class ModelBuilder {
       if (!names.insert(e.name).second) r_.fail(e.loc, fmt::format("duplicate element name '{}'", e.name));
       std::string where = fmt::format("element '{}'", e.name);
       std::string kind = r_.string_of(r_.need(t, "kind", where, e.loc), where + " kind");
+      e.when = r_.opt_expr(t, "when", where);
       if (kind == "spring") e.kind = read_spring(t, where, e.loc);
       else if (kind == "beam") e.kind = read_beam(t, where, e.loc);
       else if (kind == "torsion") e.kind = read_torsion(t, where, e.loc);
@@ -279,7 +283,7 @@ class ModelBuilder {
   }
 
   Spring read_spring(const toml::table& t, const std::string& where, const SourceLoc& at) {
-    r_.only_keys(t, {"name", "kind", "ends", "direction", "stiffness", "damping", "input", "deflection"}, where);
+    r_.only_keys(t, {"name", "kind", "when", "ends", "direction", "stiffness", "damping", "input", "deflection"}, where);
     Spring s;
     // Without ends the spring acts on its explicit deflection only (e.g. between massless
     // nodes); both routes then share that description.
@@ -316,7 +320,7 @@ class ModelBuilder {
   }
 
   Beam read_beam(const toml::table& t, const std::string& where, const SourceLoc& at) {
-    r_.only_keys(t, {"name", "kind", "root", "tip", "axis", "length", "EI", "JG", "tip_displacement", "tip_rotation"}, where);
+    r_.only_keys(t, {"name", "kind", "when", "root", "tip", "axis", "length", "EI", "JG", "tip_displacement", "tip_rotation"}, where);
     Beam b;
     b.root = r_.point_ref_of(r_.need(t, "root", where, at), where + " root");
     b.tip = r_.point_ref_of(r_.need(t, "tip", where, at), where + " tip");
@@ -335,7 +339,7 @@ class ModelBuilder {
   }
 
   Beam2 read_beam2(const toml::table& t, const std::string& where, const SourceLoc& at) {
-    r_.only_keys(t, {"name", "kind", "dofs", "length", "EI", "shear"}, where);
+    r_.only_keys(t, {"name", "kind", "when", "dofs", "length", "EI", "shear"}, where);
     Beam2 b;
     const toml::node& dofs = r_.need(t, "dofs", where, at);
     const toml::array* a = dofs.as_array();
@@ -348,7 +352,7 @@ class ModelBuilder {
   }
 
   Torsion read_torsion(const toml::table& t, const std::string& where, const SourceLoc& at) {
-    r_.only_keys(t, {"name", "kind", "twist", "bodies", "axis", "stiffness", "JG", "length", "damping"}, where);
+    r_.only_keys(t, {"name", "kind", "when", "twist", "bodies", "axis", "stiffness", "JG", "length", "damping"}, where);
     Torsion s;
     s.twist = r_.opt_expr(t, "twist", where);
     if (const toml::node* b = t.get("bodies")) {

@@ -35,12 +35,14 @@ struct DerivedParameter {
   ExprText expr;
   std::string unit, description, tex;
   SourceLoc loc;
+  std::optional<ExprText> when;  // kept only when this condition holds (conditions.hpp)
 };
 
 struct Coordinate {
   std::string name, description, unit, tex;
   bool massless = false;  // condensed statically (shuttle, tram issues)
   SourceLoc loc;
+  std::optional<ExprText> when;  // kept only when this condition holds (conditions.hpp)
 };
 
 enum class InputKind {
@@ -71,6 +73,7 @@ struct Body {
   Vec3Text rotation;                         // small rotations about X, Y, Z, linear in the coordinates
   std::vector<Point> points;
   SourceLoc loc;
+  std::optional<ExprText> when;  // kept only when this condition holds (conditions.hpp)
 };
 
 // "body.point", or "ground".
@@ -141,6 +144,7 @@ struct Element {
   std::string name;
   std::variant<Spring, Beam, Torsion, Beam2> kind;
   SourceLoc loc;
+  std::optional<ExprText> when;  // kept only when this condition holds (conditions.hpp)
 };
 
 enum class Dof { x, y, z, rx, ry, rz };
@@ -181,6 +185,14 @@ struct Model {
   std::vector<Connection> connections;
   std::vector<Load> loads;
   std::vector<Bond> bonds;
+
+  // Items a false `when` condition removed (conditions.hpp), so that a use of one of their
+  // names can say why it is missing.
+  struct Dropped {
+    std::string kind, name;  // "coordinate", "derived parameter", "body", "element"
+    ExprText condition;
+  };
+  std::vector<Dropped> dropped;
 
   const Body* find_body(const std::string& n) const;
   const Point* find_point(const PointRef& ref) const;

@@ -1,6 +1,7 @@
 // The derivation pipeline; each stage uses only the ones before it.
 #include "pipeline.hpp"
 
+#include "conditions.hpp"
 #include "load_model.hpp"
 #include "model_error.hpp"
 #include "solve.hpp"
@@ -9,8 +10,10 @@ namespace eomc {
 
 Derivation derive_model(Model model, const std::map<std::string, GiNaC::numeric>& overrides) {
   Derivation d;
+  apply_conditions(model, overrides);  // `when`: the topology these parameter values choose
   d.model = std::make_unique<Model>(std::move(model));
   d.symbols = std::make_unique<SymbolTable>(*d.model, overrides);
+  require_positive_lengths(*d.symbols, d.symbols->parameter_values());
   d.kinematics = std::make_unique<Kinematics>(*d.symbols);
   d.energies = lagrange_energies(*d.symbols, *d.kinematics);
   d.lagrange = lagrange_equations(*d.symbols, d.energies);

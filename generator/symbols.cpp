@@ -244,6 +244,11 @@ GiNaC::ex SymbolTable::parse(const ExprText& e, unsigned scope, const std::strin
       }
       auto it = table_.find(name);
       if (it == table_.end()) {
+        // A name a false `when` condition removed: say so instead of "unknown".
+        for (const auto& dr : model_.dropped)
+          if (dr.name == name)
+            throw ModelError(at(start), fmt::format("{} '{}' used in {} is dropped by its condition '{}' (line {})", dr.kind, name, what,
+                                                    dr.condition.text, dr.condition.loc.line));
         bool is_rate = name.ends_with("_dot") && table_.count(name.substr(0, name.size() - 4));
         throw ModelError(at(start), is_rate
             ? fmt::format("'{}' in {}: rates are derived by eomc, never written in a model", name, what)

@@ -20,6 +20,7 @@ add_library(eomc_generator STATIC
   compile_model.cpp
   simulate_command.cpp
   modes_command.cpp
+  sweep.cpp
   cli.cpp)
 target_include_directories(eomc_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Where compile-on-the-fly finds the runtime's and Eigen's headers.

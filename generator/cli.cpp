@@ -19,6 +19,7 @@
 #include "emit_cpp.hpp"
 #include "modes_command.hpp"
 #include "simulate_command.hpp"
+#include "sweep.hpp"
 #include "symbols.hpp"
 
 namespace eomc {
@@ -137,6 +138,20 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   modes->add_option("--set", modes_sets, "override a parameter: NAME=VALUE (repeatable)");
   modes->add_option("--zero-tolerance", modes_req.zero_tolerance, "zero modes: |w^2| <= tolerance x max |w^2| (default 1e-10)");
   modes->add_flag("--skip-check", modes_req.skip_check, "do not compare the two routes first");
+  // The sweep (sweep.hpp): e.g. the shuttle's frequencies against the Booster level (Figure 6).
+  std::vector<std::string> sweeps;
+  SweepRequest sweep_req;
+  modes->add_option("--sweep", sweeps,
+                    "sweep a parameter: NAME=FROM:TO:N (N values, ends included; repeat to sweep several together, same N); "
+                    "writes sweep.csv and sweep.svg into -o DIR (default out/<model>), progress on stderr");
+  modes->add_option("--sweep-modes", sweep_req.modes, "frequencies per sweep point: the lowest elastic ones (default 8)");
+  modes->add_option("--sweep-min-hz", sweep_req.min_hz, "leave out modes below this frequency, e.g. 5 for the shuttle's 1-3 Hz slosh modes (default 0)");
+  modes->footer(
+      "Sweep example (the shuttle report's Figure 6: Orbiter full, both Booster tanks from empty to full):\n"
+      "  eomc modes models/shuttle.toml --set level5=0.983 --set level7=0.983 \\\n"
+      "      --sweep level1=0:0.983:21 --sweep level3=0:0.983:21 --sweep-min-hz 5 -o out/shuttle\n"
+      "Every point is derived afresh (its 'when' conditions may choose another topology) and checked by both routes unless "
+      "--skip-check; a failing point stops the sweep, names the point and writes no file.");
 
   try {
     app.parse(argc, argv);
@@ -156,6 +171,19 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
       int changed = write_if_changed(emit_dir, emit_model(d, o.model_path, d.model->source_text));
       out << fmt::format("eomc emit: {} -> {} ({} file(s) changed)\n", o.model_path, emit_dir, changed);
       return exit_ok;
+    }
+    if (modes->parsed() && !sweeps.empty()) {
+      if (!modes_req.scenario_path.empty())
+        throw ModelError({"--sweep", 0, 0}, "--sweep and a scenario file cannot be combined", exit_usage);
+      sweep_req.model_path = modes_req.model_path;
+      sweep_req.output_dir = !modes_req.output_dir.empty()
+                                 ? modes_req.output_dir
+                                 : (std::filesystem::path("out") / std::filesystem::path(modes_req.model_path).stem()).string();
+      sweep_req.overrides = parse_overrides(modes_sets);
+      for (const auto& s : sweeps) sweep_req.axes.push_back(parse_sweep_axis(s));
+      sweep_req.zero_tolerance = modes_req.zero_tolerance;
+      sweep_req.skip_check = modes_req.skip_check;
+      return sweep_command(sweep_req, out, err);
     }
     if (modes->parsed()) {
       modes_req.overrides = parse_overrides(modes_sets);

@@ -1,0 +1,42 @@
+// eomc modes --sweep: the modal analysis over a range of parameter values (the shuttle's
+// natural frequencies against the Booster liquid level, the report's Figure 6).
+#pragma once
+
+#include <map>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include <ginac/ginac.h>
+
+namespace eomc {
+
+// One swept parameter: NAME=FROM:TO:N, N equally spaced values from FROM to TO inclusive.
+struct SweepAxis {
+  std::string name;
+  GiNaC::numeric from, to;
+  int points = 0;
+  GiNaC::numeric value(int k) const;  // exact: from + (to - from) k / (points - 1)
+};
+
+// Parses "NAME=FROM:TO:N"; a malformed one is a usage error (exit code 1).
+SweepAxis parse_sweep_axis(const std::string& text);
+
+struct SweepRequest {
+  std::string model_path, output_dir;               // output_dir: sweep.csv and sweep.svg go there
+  std::map<std::string, GiNaC::numeric> overrides;  // --set, applied at every point
+  std::vector<SweepAxis> axes;                      // advanced together (same N): point k sets each axis to its k-th value
+  int modes = 8;                                    // frequencies per point: the lowest elastic ones ...
+  double min_hz = 0;                                // ... at or above this frequency (e.g. 5 leaves out 1-3 Hz slosh modes)
+  double zero_tolerance = 1e-10;
+  bool skip_check = false;
+};
+
+// Derives the model afresh at every point (a condition may change the topology between two
+// points), prints "[k/N] NAME=VALUE ... (s)" to `err` per point, and writes sweep.csv
+// (point, the swept values, f1..fK in Hz) and sweep.svg (f1..fK against the first swept
+// parameter) only after every point succeeded. A failing point stops the sweep with the
+// point named in the diagnostic and its own exit code; no file is written then.
+int sweep_command(const SweepRequest& req, std::ostream& out, std::ostream& err);
+
+}  // namespace eomc

@@ -22,13 +22,19 @@ ModesReport analyse_modes(const Derivation& d, double zero_tolerance) {
   GiNaC::exmap values = d.symbols->parameter_values();
   r.modes = rt::modal_analysis(to_eigen(d.solved.M), to_eigen(d.solved.C), to_eigen(d.solved.K), zero_tolerance);
   r.coordinates = d.solved.coordinates;
+  // The body mass matrices are over all the model's coordinates; the mode shapes only over the
+  // dynamic ones (massless coordinates condensed, and they carry no mass): pick those rows.
+  std::vector<unsigned> dynamic;
+  std::vector<std::string> all = d.symbols->coordinate_names();
+  for (const auto& c : d.solved.coordinates)
+    dynamic.push_back(static_cast<unsigned>(std::find(all.begin(), all.end(), c) - all.begin()));
   std::vector<Eigen::MatrixXd> parts;
   for (const auto& p : d.newton.parts) {
     if (p.kind != "body") continue;
     r.bodies.push_back(p.name);
-    GiNaC::matrix m(p.contribution.M.rows(), p.contribution.M.cols());
+    GiNaC::matrix m(static_cast<unsigned>(dynamic.size()), static_cast<unsigned>(dynamic.size()));
     for (unsigned i = 0; i < m.rows(); ++i)
-      for (unsigned j = 0; j < m.cols(); ++j) m(i, j) = p.contribution.M(i, j).subs(values).evalf();
+      for (unsigned j = 0; j < m.cols(); ++j) m(i, j) = p.contribution.M(dynamic[i], dynamic[j]).subs(values).evalf();
     parts.push_back(to_eigen(m));
   }
   for (const auto& mode : r.modes.undamped) r.energy.push_back(rt::energy_shares(mode.shape, parts));

@@ -37,7 +37,7 @@ TEST_P(EveryModel, ModesSatisfyTheEigenproblem) {
 
 INSTANTIATE_TEST_SUITE_P(Models, EveryModel,
                          ::testing::Values("models/tractor.toml", "quarter_car.toml", "cantilever_tip_mass.toml", "bar_on_two_springs.toml",
-                                           "two_masses_free.toml"));
+                                           "two_masses_free.toml", "models/shuttle.toml", "series_springs.toml"));
 
 TEST(QuarterCarModes, ClosedFormFrequencies) {
   auto d = eomc::derive_model_file(data_path("models/quarter_car.toml"));

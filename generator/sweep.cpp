@@ -71,7 +71,7 @@ std::string sweep_csv(const SweepRequest& req, const std::vector<PointResult>& p
   out += "\n";
   for (size_t k = 0; k < points.size(); ++k) {
     out += fmt::format("{}", k + 1);
-    for (double v : points[k].values) out += fmt::format(",{:.10g}", v);
+    for (double v : points[k].values) out += fmt::format(",{}", v);  // shortest text that reads back exactly
     for (int j = 0; j < req.modes; ++j)
       out += j < static_cast<int>(points[k].frequencies.size()) ? fmt::format(",{:.10g}", points[k].frequencies[j]) : std::string(",");
     out += "\n";

@@ -84,7 +84,7 @@ std::string sweep_svg(const SweepRequest& req, const Model& model, const std::ve
   std::string others;
   for (size_t i = 1; i < req.axes.size(); ++i) others += (others.empty() ? " (with " : ", ") + req.axes[i].name;
   if (!others.empty()) others += ")";
-  fig.title = fmt::format("{}: natural frequencies against {}{}", model.title.empty() ? model.name : model.title, req.axes[0].name, others);
+  fig.title = fmt::format("{}: natural frequencies against {}{}", model.name, req.axes[0].name, others);
   rt::Panel panel;
   const Parameter* p = nullptr;
   for (const auto& q : model.parameters)

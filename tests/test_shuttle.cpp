@@ -270,4 +270,11 @@ TEST(ShuttleLiquid, LevelZeroIsTheEmptyTopology) {
   EXPECT_EQ(d.model->elements.size(), 34u) << "topology.md section 7";
 }
 
+// A negative level is refused (it would otherwise drop both the empty and the filled shell of the tank).
+TEST(ShuttleLiquid, NegativeLevelIsAModelError) {
+  CliResult r = run({"modes", source_path("models/shuttle.toml"), "--set", "level3=-0.1", "--skip-check"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("error: cannot evaluate derived parameter 'Iq3'"), std::string::npos) << r.err;
+}
+
 }  // namespace

@@ -172,7 +172,7 @@ TEST(ShuttleLiquid, FigureSixTwoLowestSystemModes) {
 }
 
 // Tables V.D (c = 4.06) and V.E (c = 11.69), all tanks full: EXPERIMENT, not theory. The report
-// rates theory against experiment by its agreement index (line 690): good within 10 %, fair within
+// rates theory against experiment by its agreement index (line 676): good within 10 %, fair within
 // 20 %; its own theory for mode 2 (lateral coupling) is ~70 Hz (Figure 6) against 121/124 Hz
 // measured, so mode 2 is compared with Figure 6 above, not here. Modes are matched in order.
 struct Measured {

@@ -117,6 +117,21 @@ TEST(ShuttleLiquid, FullTanksTableIIICoordinatesAndBothRoutesIdentical) {
   EXPECT_TRUE(eomc::check(d).identical());
 }
 
+// Half-full tanks (h/D = 0.71-0.73 < 1.0408): every tank in the inverted node order, routes identical.
+TEST(ShuttleLiquid, HalfFullTanksInvertedOrderBothRoutesIdentical) {
+  auto d = derive_shuttle(levels("0.5", "0.5"));
+  for (int tank : {1, 3, 5, 7}) {
+    auto has = [&](const std::string& name) {
+      return std::any_of(d.model->elements.begin(), d.model->elements.end(), [&](const auto& e) { return e.name == name; });
+    };
+    EXPECT_TRUE(has(fmt::format("shell{}_b_inv", tank))) << "tank " << tank;
+    EXPECT_FALSE(has(fmt::format("shell{}_b", tank))) << "tank " << tank;
+    EXPECT_FALSE(has(fmt::format("shell{}", tank))) << "tank " << tank;
+  }
+  EXPECT_EQ(d.solved.coordinates.size(), 40u);
+  EXPECT_TRUE(eomc::check(d).identical());
+}
+
 // Line 674: three zero frequencies coupled, six uncoupled -- with liquid as well.
 TEST(ShuttleLiquid, ZeroModesThreeCoupledSixUncoupled) {
   auto coupled = eomc::analyse_modes(derive_shuttle(levels(kFull, kFull)), 1e-10);

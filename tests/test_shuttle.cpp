@@ -137,6 +137,13 @@ TEST(ShuttleLiquid, ZeroModesThreeCoupledSixUncoupled) {
   auto coupled = eomc::analyse_modes(derive_shuttle(levels(kFull, kFull)), 1e-10);
   EXPECT_LT(coupled.modes.residual, 1e-10);
   EXPECT_EQ(coupled.modes.zero_modes, 3);
+  // The liquid coordinates interleave dynamic and massless ones: the body energy shares must
+  // still be those of the dynamic coordinates (each mode's shares sum to one).
+  for (size_t j = 0; j < coupled.energy.size(); ++j) {
+    double sum = 0;
+    for (double e : coupled.energy[j]) sum += e;
+    EXPECT_NEAR(sum, 1.0, 1e-12) << "mode " << j + 1;
+  }
   auto o = levels(kFull, kFull);
   o["ES"] = 0;
   auto uncoupled = eomc::analyse_modes(derive_shuttle(o), 1e-10);

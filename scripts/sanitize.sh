@@ -9,4 +9,4 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 cmake -S . -B build-asan -DEOMC_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug -DEOMC_WERROR=ON >/dev/null
 cmake --build build-asan -j"$(nproc)" --target eomc_tests
 build-asan/tests/eomc_tests --gtest_brief=1 \
-  --gtest_filter='QuarterCar*:Cantilever*:Bar*:Conformance*:Convergence*:StiffTwo*:DormandPrince*:*Svg*:*Tick*:*Mutations*:BadInput*:SmallModelsNewton*:RungeKutta*:Stability*:ScenarioInputs*:QuarterCarModes*:FreeMasses*'
+  --gtest_filter='QuarterCar*:Cantilever*:Bar*:Conformance*:Convergence*:StiffTwo*:DormandPrince*:*Svg*:*Tick*:*Mutations*:BadInput*:SmallModelsNewton*:RungeKutta*:Stability*:ScenarioInputs*:QuarterCarModes*:FreeMasses*:Conditions*'

@@ -16,12 +16,14 @@ add_library(eomc_generator STATIC
   print_equations.cpp
   print_bonds.cpp
   pipeline.cpp
+  conditions.cpp
   scenario.cpp
   emit_cpp.cpp
   compile_model.cpp
   simulate_command.cpp
   modes_command.cpp
   zero_modes.cpp
+  sweep.cpp
   cli.cpp)
 target_include_directories(eomc_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Where compile-on-the-fly finds the runtime's and Eigen's headers.

@@ -35,12 +35,14 @@ struct DerivedParameter {
   ExprText expr;
   std::string unit, description, tex;
   SourceLoc loc;
+  std::optional<ExprText> when;  // kept only when this condition holds (conditions.hpp)
 };
 
 struct Coordinate {
   std::string name, description, unit, tex;
   bool massless = false;  // condensed statically (shuttle, tram issues)
   SourceLoc loc;
+  std::optional<ExprText> when;  // kept only when this condition holds (conditions.hpp)
 };
 
 enum class InputKind {
@@ -74,6 +76,7 @@ struct Body {
   // points of a connection coincide at equilibrium and knows the rigid motions of the model.
   std::optional<Vec3Text> position;
   SourceLoc loc;
+  std::optional<ExprText> when;  // kept only when this condition holds (conditions.hpp)
 };
 
 // "body.point", or "ground".
@@ -144,6 +147,7 @@ struct Element {
   std::string name;
   std::variant<Spring, Beam, Torsion, Beam2> kind;
   SourceLoc loc;
+  std::optional<ExprText> when;  // kept only when this condition holds (conditions.hpp)
 };
 
 enum class Dof { x, y, z, rx, ry, rz };
@@ -202,6 +206,14 @@ struct Model {
   // Set on the model rewritten in the generalized coordinates: its connections carry the bonds'
   // reactions, which may be statically indeterminate (two ball joints on one hinge line).
   bool reduced_from_bonds = false;
+
+  // Items a false `when` condition removed (conditions.hpp), so that a use of one of their
+  // names can say why it is missing.
+  struct Dropped {
+    std::string kind, name;  // "coordinate", "derived parameter", "body", "element"
+    ExprText condition;
+  };
+  std::vector<Dropped> dropped;
 
   const Body* find_body(const std::string& n) const;
   const Point* find_point(const PointRef& ref) const;

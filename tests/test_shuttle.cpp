@@ -299,4 +299,15 @@ TEST(ShuttleLiquid, NegativeLevelIsAModelError) {
   EXPECT_NE(r.err.find("error: cannot evaluate derived parameter 'Iq3'"), std::string::npos) << r.err;
 }
 
+// The tank cases of models/shuttle/tanks.toml in one run: every filled tank adds 4 dynamic
+// coordinates (zeta, eta, xi, alpha; Table III), so 24 empty, 24 + 2 x 4 with the Orbiter full,
+// 24 + 4 x 4 = 40 all full; 3 rigid-body modes each (coupled).
+TEST(ShuttleLiquid, TankCasesScenarioRunsEveryCase) {
+  CliResult r = run({"modes", source_path("models/shuttle.toml"), source_path("models/shuttle/tanks.toml"), "--skip-check"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* head : {"[empty]: 24 coordinates, 3 zero mode(s)", "[full]: 40 coordinates, 3 zero mode(s)",
+                           "[orbiter_full]: 32 coordinates, 3 zero mode(s)"})
+    EXPECT_NE(r.out.find(head), std::string::npos) << head;
+}
+
 }  // namespace

@@ -68,11 +68,13 @@ void check_coincidence(const BondReduction& b) {
     }
     if (!known) continue;
     for (int k = 0; k < 3; ++k) {
-      ex gap = sym.without_derived(at[1][k] - at[0][k]).normal();
+      ex written = (at[1][k] - at[0][k]).normal();
+      ex gap = sym.without_derived(written).normal();
       if (!gap.is_zero())
-        throw ModelError(c.loc, fmt::format("connection '{}' contradicts the geometry: {} and {} are {} apart along {} at "
+        throw ModelError(c.loc, fmt::format("connection '{}' contradicts the geometry: {} and {} are apart along {} by {}{} at "
                                             "equilibrium (positions of G plus the points)",
-                                            c.name, c.points[0].str(), c.points[1].str(), to_text(gap), "XYZ"[k]));
+                                            c.name, c.points[0].str(), c.points[1].str(), "XYZ"[k], to_text(written),
+                                            (written - gap).normal().is_zero() ? "" : " = " + to_text(gap)));
     }
   }
 }

@@ -300,7 +300,7 @@ TEST(Bonds, ConnectionWhosePointsDoNotCoincideIsAContradiction) {
   CliResult r = check_text("apart", replaced(hinged(), "hinge = [\"-L/2\", 0, 0], end = [\"L/2\", 0, 0]",
                                             "hinge = [\"-L/4\", 0, 0], end = [\"L/2\", 0, 0]"));
   EXPECT_EQ(r.code, eomc::exit_model_error);
-  EXPECT_NE(r.err.find("model.toml:61:8: error: connection 'hinge' contradicts the geometry: a.hinge and b.hinge are 1/4*L apart along X"),
+  EXPECT_NE(r.err.find("model.toml:61:8: error: connection 'hinge' contradicts the geometry: a.hinge and b.hinge are apart along X by 1/4*L at"),
             std::string::npos)
       << r.err;
 }
@@ -447,6 +447,27 @@ TEST(TramPrint, MarkdownAndJsonShowWAndTheGeometricMatrices) {
   // Generalized K(z_P, z_P): the four primary z springs through W plus both secondary z springs
   // (z_L = z_P + ...): 4 kz1 + 2 kz2 = 5e6 N/m.
   EXPECT_DOUBLE_EQ(j["K"]["values"][2][2].get<double>(), 4 * 1.0e6 + 2 * 5.0e5);
+}
+
+}  // namespace
+
+namespace {
+
+using namespace eomc::testing;
+
+// Eq 2.3 prints y of joint B in the left half's axes as +d1; with it the halves' two points B
+// are 2 d1 apart across the bogie (and a rigid motion could not satisfy the bond): eomc refuses
+// the connection, naming it. With -d1 (models/tram.toml) they coincide.
+TEST(TramPaperMisprints, Eq23PlusD1PutsJointBTwoD1Apart) {
+  std::string text = read_file(source_path("models/tram.toml"));
+  const std::string good = "B = [\"-k1\", \"-d1\", \"-h\"]";
+  size_t at = text.find(good);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, good.size(), "B = [\"-k1\", \"d1\", \"-h\"]");
+  auto dir = scratch_dir("tram-eq23");
+  CliResult r = run({"check", write_file(dir / "tram.toml", text)});
+  EXPECT_EQ(r.code, eomc::exit_model_error);
+  EXPECT_NE(r.err.find("connection 'joint_B' contradicts the geometry: P.B and L.B are apart along Y by "), std::string::npos) << r.err;
 }
 
 }  // namespace

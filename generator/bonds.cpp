@@ -71,10 +71,11 @@ void check_coincidence(const BondReduction& b) {
       ex written = (at[1][k] - at[0][k]).normal();
       ex gap = sym.without_derived(written).normal();
       if (!gap.is_zero())
-        throw ModelError(c.loc, fmt::format("connection '{}' contradicts the geometry: {} and {} are apart along {} by {}{} at "
-                                            "equilibrium (positions of G plus the points)",
+        throw ModelError(c.loc, fmt::format("connection '{}' contradicts the geometry: {} and {} are apart along {} by {}{} "
+                                            "(= {:.6g} at the parameter values) at equilibrium (positions of G plus the points)",
                                             c.name, c.points[0].str(), c.points[1].str(), "XYZ"[k], to_text(written),
-                                            (written - gap).normal().is_zero() ? "" : " = " + to_text(gap)));
+                                            (written - gap).normal().is_zero() ? "" : " = " + to_text(gap),
+                                            GiNaC::ex_to<GiNaC::numeric>(gap.subs(sym.parameter_values()).evalf()).to_double()));
     }
   }
 }

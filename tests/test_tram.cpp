@@ -300,7 +300,7 @@ TEST(Bonds, ConnectionWhosePointsDoNotCoincideIsAContradiction) {
   CliResult r = check_text("apart", replaced(hinged(), "hinge = [\"-L/2\", 0, 0], end = [\"L/2\", 0, 0]",
                                             "hinge = [\"-L/4\", 0, 0], end = [\"L/2\", 0, 0]"));
   EXPECT_EQ(r.code, eomc::exit_model_error);
-  EXPECT_NE(r.err.find("model.toml:61:8: error: connection 'hinge' contradicts the geometry: a.hinge and b.hinge are apart along X by 1/4*L at"),
+  EXPECT_NE(r.err.find("model.toml:61:8: error: connection 'hinge' contradicts the geometry: a.hinge and b.hinge are apart along X by 1/4*L (= 0.25 at the parameter values)"),
             std::string::npos)
       << r.err;
 }

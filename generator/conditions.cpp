@@ -26,26 +26,15 @@ ExprText slice(const ExprText& e, size_t from, size_t to) {
   return out;
 }
 
-bool ident_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
-bool ident_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
-
 // Calls f(name, offset) for every identifier of `s` that is not part of a number ("1e3").
 template <class F>
 void for_each_identifier(const std::string& s, F f) {
   for (size_t i = 0; i < s.size();) {
     if (std::isdigit(static_cast<unsigned char>(s[i])) || s[i] == '.') {
-      while (i < s.size() && (std::isdigit(static_cast<unsigned char>(s[i])) || s[i] == '.')) ++i;
-      if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
-        size_t j = i + 1;
-        if (j < s.size() && (s[j] == '+' || s[j] == '-')) ++j;
-        if (j < s.size() && std::isdigit(static_cast<unsigned char>(s[j]))) {
-          i = j;
-          while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
-        }
-      }
-    } else if (ident_start(s[i])) {
+      i = number_literal_end(s, i);
+    } else if (identifier_start(s[i])) {
       size_t start = i;
-      while (i < s.size() && ident_char(s[i])) ++i;
+      while (i < s.size() && identifier_char(s[i])) ++i;
       f(s.substr(start, i - start), start);
     } else {
       ++i;
@@ -74,9 +63,9 @@ std::vector<Comparison> parse_condition(const ExprText& c, const std::string& wh
   for (size_t i = 0; i < s.size();) {
     if (s[i] == '(') ++depth;
     if (s[i] == ')' && --depth < 0) throw ModelError(at(i), fmt::format("unbalanced ')' in the condition of {}", what));
-    if (ident_start(s[i]) && (i == 0 || !ident_char(s[i - 1]))) {
+    if (identifier_start(s[i]) && (i == 0 || !identifier_char(s[i - 1]))) {
       size_t j = i;
-      while (j < s.size() && ident_char(s[j])) ++j;
+      while (j < s.size() && identifier_char(s[j])) ++j;
       if (depth == 0 && s.compare(i, j - i, "and") == 0) {
         parts.push_back({begin, i});
         begin = j;

@@ -45,6 +45,23 @@ GiNaC::numeric exact_rational(const std::string& decimal) {
   return negative ? -value : value;
 }
 
+size_t number_literal_end(const std::string& s, size_t i) {
+  auto digit = [&](size_t k) { return k < s.size() && std::isdigit(static_cast<unsigned char>(s[k])); };
+  while (digit(i) || (i < s.size() && s[i] == '.')) ++i;
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    size_t j = i + 1;
+    if (j < s.size() && (s[j] == '+' || s[j] == '-')) ++j;
+    if (digit(j)) {
+      i = j;
+      while (digit(i)) ++i;
+    }
+  }
+  return i;
+}
+
+bool identifier_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
+bool identifier_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
 std::string default_tex(const std::string& name) {
   size_t i = 0;
   while (i < name.size() && std::isalpha(static_cast<unsigned char>(name[i]))) ++i;
@@ -217,15 +234,7 @@ GiNaC::ex SymbolTable::parse(const ExprText& e, unsigned scope, const std::strin
     char c = s[i];
     if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') {
       size_t start = i;
-      while (i < s.size() && (std::isdigit(static_cast<unsigned char>(s[i])) || s[i] == '.')) ++i;
-      if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
-        size_t j = i + 1;
-        if (j < s.size() && (s[j] == '+' || s[j] == '-')) ++j;
-        if (j < s.size() && std::isdigit(static_cast<unsigned char>(s[j]))) {
-          i = j;
-          while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
-        }
-      }
+      i = number_literal_end(s, i);
       std::string literal = s.substr(start, i - start);
       if (std::count(literal.begin(), literal.end(), '.') > 1 || literal == ".")
         throw ModelError(at(start), fmt::format("malformed number '{}' in {}", literal, what));
@@ -234,9 +243,9 @@ GiNaC::ex SymbolTable::parse(const ExprText& e, unsigned scope, const std::strin
       exact += num.str();
       continue;
     }
-    if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
+    if (identifier_start(c)) {
       size_t start = i;
-      while (i < s.size() && (std::isalnum(static_cast<unsigned char>(s[i])) || s[i] == '_')) ++i;
+      while (i < s.size() && identifier_char(s[i])) ++i;
       std::string name = s.substr(start, i - start);
       if (known_functions().count(name) || name == "Pi") {
         exact += name;

@@ -19,6 +19,13 @@ enum Scope : unsigned {
   scope_load_inputs = 1u << 3,
 };
 
+// Lexing shared by the expression parser and the `when` condition reader: the end of the number
+// literal at s[i] (digits and dots, then an exponent only when digits follow: "1e3", "2.5E-4";
+// in "2e" the number ends before the e), and the characters of identifiers.
+size_t number_literal_end(const std::string& s, size_t i);
+bool identifier_start(char c);
+bool identifier_char(char c);
+
 // Exact rational of a decimal literal such as "1.83", "-0.07", "1.33e+06".
 GiNaC::numeric exact_rational(const std::string& decimal);
 

@@ -34,10 +34,10 @@ GiNaC::ex bond_form(const BondReduction& b, const BondRow& r) {
 
 double value_of(const GiNaC::ex& e, const GiNaC::exmap& values) { return to_double(e.subs(values)); }
 
-std::string names_line(const std::vector<std::string>& v) {
-  std::string s;
-  for (const auto& n : v) s += (s.empty() ? "" : ", ") + n;
-  return s;
+// "30 geometric coordinates, 8 bond equations of rank 7, 23 generalized coordinates".
+std::string bond_counts(const BondReduction& b) {
+  return fmt::format("{} geometric coordinates, {} bond equations of rank {}, {} generalized coordinates{}", b.geometric.coordinates.size(),
+                     b.rows.size(), b.rank, b.generalized.size(), b.chosen_by_eomc ? " (chosen by eomc)" : "");
 }
 
 }  // namespace
@@ -45,29 +45,22 @@ std::string names_line(const std::vector<std::string>& v) {
 std::string markdown_bonds(const BondReduction& b) {
   const GiNaC::exmap values = b.symbols->parameter_values();
   std::string out = "# Geometric coordinates and bonds\n\n";
-  out += fmt::format("{} geometric coordinates, {} bond equations of rank {}, {} generalized coordinates{}: x = W x_q.\n\n",
-                     b.geometric.coordinates.size(), b.rows.size(), b.rank, b.generalized.size(),
-                     b.chosen_by_eomc ? " (chosen by eomc)" : "");
-  out += "Generalized: " + names_line(b.generalized) + ".\n\nDependent: " + names_line(b.dependent) + ".\n\n";
-  if (!b.redundant.empty()) out += "Redundant bonds (they follow from the others): " + names_line(b.redundant) + ".\n\n";
+  out += bond_counts(b) + ": x = W x_q.\n\n";
+  out += fmt::format("Generalized: {}.\n\nDependent: {}.\n\n", fmt::join(b.generalized, ", "), fmt::join(b.dependent, ", "));
+  if (!b.redundant.empty()) out += fmt::format("Redundant bonds (they follow from the others): {}.\n\n", fmt::join(b.redundant, ", "));
   out += "## Bond equations (= 0)\n\n| bond | equation |\n|---|---|\n";
   for (const auto& r : b.rows) out += fmt::format("| {} | `{}` |\n", r.name, plain(bond_form(b, r)));
   out += "\n## W: x = W x_q\n\n| geometric | generalized | entry | value |\n|---|---|---|---|\n";
-  for (unsigned i = 0; i < b.W.rows(); ++i)
-    for (unsigned j = 0; j < b.W.cols(); ++j)
-      if (!b.W(i, j).is_zero())
-        out += fmt::format("| {} | {} | `{}` | {:.6g} |\n", b.geometric.coordinates[i], b.generalized[j], plain(b.W(i, j)),
-                           value_of(b.W(i, j), values));
+  for_each_nonzero(b.W, [&](unsigned i, unsigned j, const GiNaC::ex& e) {
+    out += fmt::format("| {} | {} | `{}` | {:.6g} |\n", b.geometric.coordinates[i], b.generalized[j], plain(e), value_of(e, values));
+  });
   for (const auto& gm : geometric_matrices(b)) {
     out += fmt::format("\n## {}: {}\n\n", gm.name, gm.meaning);
     std::string rows;
-    for (unsigned i = 0; i < gm.m->rows(); ++i)
-      for (unsigned j = 0; j < gm.m->cols(); ++j) {
-        const GiNaC::ex& e = (*gm.m)(i, j);
-        if (e.is_zero()) continue;
-        rows += fmt::format("| {} {} | {} {} | `{}` | {:.6g} |\n", i + 1, b.geometric.coordinates[i], j + 1, (*gm.cols)[j], plain(e),
-                            value_of(e, values));
-      }
+    for_each_nonzero(*gm.m, [&](unsigned i, unsigned j, const GiNaC::ex& e) {
+      rows += fmt::format("| {} {} | {} {} | `{}` | {:.6g} |\n", i + 1, b.geometric.coordinates[i], j + 1, (*gm.cols)[j], plain(e),
+                          value_of(e, values));
+    });
     out += rows.empty() ? "All entries are zero.\n" : "| row | column | entry | value |\n|---|---|---|---|\n" + rows;
   }
   return out + "\n";
@@ -76,10 +69,8 @@ std::string markdown_bonds(const BondReduction& b) {
 std::string latex_bonds(const BondReduction& b) {
   const GiNaC::exmap values = b.symbols->parameter_values();
   std::string out = "\\section*{Geometric coordinates and bonds}\n";
-  out += fmt::format("{} geometric coordinates, {} bond equations of rank {}, {} generalized coordinates{}: $x = W x_q$.\n\n",
-                     b.geometric.coordinates.size(), b.rows.size(), b.rank, b.generalized.size(),
-                     b.chosen_by_eomc ? " (chosen by eomc)" : "");
-  if (!b.redundant.empty()) out += "Redundant bonds: \\texttt{" + tex_name(names_line(b.redundant)) + "}.\n\n";
+  out += bond_counts(b) + ": $x = W x_q$.\n\n";
+  if (!b.redundant.empty()) out += "Redundant bonds: \\texttt{" + tex_name(fmt::format("{}", fmt::join(b.redundant, ", "))) + "}.\n\n";
   out += "\\paragraph{Bond equations}\n\\begin{align*}\n";
   for (const auto& r : b.rows) out += fmt::format("\\mathrm{{{}}}:&\\quad {} = 0 \\\\\n", tex_name(r.name), latex(bond_form(b, r)));
   out += "\\end{align*}\n\\paragraph{$W$ ($x = W x_q$)}\n\\begin{align*}\n";
@@ -93,13 +84,10 @@ std::string latex_bonds(const BondReduction& b) {
   for (const auto& gm : geometric_matrices(b)) {
     out += fmt::format("\\paragraph{{${}$: {}}}\n", gm.name, gm.meaning);
     std::string body;
-    for (unsigned i = 0; i < gm.m->rows(); ++i)
-      for (unsigned j = 0; j < gm.m->cols(); ++j) {
-        const GiNaC::ex& e = (*gm.m)(i, j);
-        if (e.is_zero()) continue;
-        body += fmt::format("{}_{{{},{}}} &= {} && ({:.6g}) \\\\\n", gm.name, i + 1, gm.cols == &b.geometric.coordinates ? fmt::format("{}", j + 1) : tex_name((*gm.cols)[j]),
-                            latex(e), value_of(e, values));
-      }
+    for_each_nonzero(*gm.m, [&](unsigned i, unsigned j, const GiNaC::ex& e) {
+      std::string column = gm.cols == &b.geometric.coordinates ? fmt::format("{}", j + 1) : tex_name((*gm.cols)[j]);
+      body += fmt::format("{}_{{{},{}}} &= {} && ({:.6g}) \\\\\n", gm.name, i + 1, column, latex(e), value_of(e, values));
+    });
     out += body.empty() ? "All entries are zero.\n" : "\\begin{align*}\n" + body + "\\end{align*}\n";
   }
   return out;
@@ -107,12 +95,7 @@ std::string latex_bonds(const BondReduction& b) {
 
 std::string json_bonds(const BondReduction& b) {
   const GiNaC::exmap values = b.symbols->parameter_values();
-  auto numeric = [&](const GiNaC::matrix& m) {
-    GiNaC::matrix v(m.rows(), m.cols());
-    for (unsigned i = 0; i < m.rows(); ++i)
-      for (unsigned j = 0; j < m.cols(); ++j) v(i, j) = m(i, j).subs(values);
-    return json_matrix(v, "              ");
-  };
+  auto numeric = [&](const GiNaC::matrix& m) { return json_matrix(numeric_matrix(m, values), "              "); };
   auto symbolic = [&](const GiNaC::matrix& m) {
     std::string out = "[";
     for (unsigned i = 0; i < m.rows(); ++i) {

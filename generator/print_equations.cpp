@@ -158,13 +158,10 @@ std::string latex_matrices(const Model& model, const LinearSystem& sys, const Bo
   for (const auto& nm : matrices_of(sys)) {
     out += fmt::format("\\paragraph{{${}$: {}}}\n", nm.tex, nm.meaning);
     std::string body;
-    for (unsigned i = 0; i < nm.m->rows(); ++i)
-      for (unsigned j = 0; j < nm.m->cols(); ++j) {
-        const GiNaC::ex& e = (*nm.m)(i, j);
-        if (e.is_zero()) continue;
-        body += fmt::format("{}(\\mathrm{{{}}},\\,\\mathrm{{{}}}{}) &= {} \\\\\n", nm.tex, tex_name(sys.coordinates[i]),
-                            tex_name((*nm.cols)[j]), nm.col_suffix, latex(e));
-      }
+    for_each_nonzero(*nm.m, [&](unsigned i, unsigned j, const GiNaC::ex& e) {
+      body += fmt::format("{}(\\mathrm{{{}}},\\,\\mathrm{{{}}}{}) &= {} \\\\\n", nm.tex, tex_name(sys.coordinates[i]),
+                          tex_name((*nm.cols)[j]), nm.col_suffix, latex(e));
+    });
     out += body.empty() ? "All entries are zero.\n" : "\\begin{align*}\n" + body + "\\end{align*}\n";
   }
   if (bonds) out += latex_bonds(*bonds);
@@ -179,13 +176,10 @@ std::string markdown_matrices(const Model& model, const LinearSystem& sys, const
   for (const auto& nm : matrices_of(sys)) {
     out += fmt::format("## {}: {}\n\n", nm.name, nm.meaning);
     std::string rows;
-    for (unsigned i = 0; i < nm.m->rows(); ++i)
-      for (unsigned j = 0; j < nm.m->cols(); ++j) {
-        const GiNaC::ex& e = (*nm.m)(i, j);
-        if (e.is_zero()) continue;
-        rows += fmt::format("| {} | {}{} | `{}` | {:.6g} |\n", sys.coordinates[i], (*nm.cols)[j], nm.col_suffix, plain(e),
-                            to_double(e.subs(values)));
-      }
+    for_each_nonzero(*nm.m, [&](unsigned i, unsigned j, const GiNaC::ex& e) {
+      rows += fmt::format("| {} | {}{} | `{}` | {:.6g} |\n", sys.coordinates[i], (*nm.cols)[j], nm.col_suffix, plain(e),
+                          to_double(e.subs(values)));
+    });
     out += rows.empty() ? "All entries are zero.\n\n" : "| row | column | entry | value |\n|---|---|---|---|\n" + rows + "\n";
   }
   if (bonds) out += markdown_bonds(*bonds);

@@ -43,6 +43,14 @@ std::string latex_bonds(const BondReduction& b);
 std::string markdown_bonds(const BondReduction& b);
 std::string json_bonds(const BondReduction& b);  // ',\n  "bonds": {...}\n' members of the top object
 
+// Calls f(i, j, entry) for every nonzero entry of `m`, row by row.
+template <class F>
+void for_each_nonzero(const GiNaC::matrix& m, F f) {
+  for (unsigned i = 0; i < m.rows(); ++i)
+    for (unsigned j = 0; j < m.cols(); ++j)
+      if (!m(i, j).is_zero()) f(i, j, m(i, j));
+}
+
 // Rendering helpers shared by the printers.
 std::string latex(const GiNaC::ex& e);
 std::string plain(const GiNaC::ex& e);

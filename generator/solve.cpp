@@ -21,8 +21,6 @@ Eigen::MatrixXd to_eigen(const GiNaC::matrix& m) {
   return out;
 }
 
-namespace {
-
 GiNaC::matrix numeric_matrix(const GiNaC::matrix& m, const GiNaC::exmap& values) {
   GiNaC::matrix out(m.rows(), m.cols());
   for (unsigned i = 0; i < m.rows(); ++i)
@@ -34,6 +32,9 @@ GiNaC::matrix numeric_matrix(const GiNaC::matrix& m, const GiNaC::exmap& values)
     }
   return out;
 }
+
+namespace {
+
 
 }  // namespace
 

@@ -24,4 +24,8 @@ SolvedSystem solve_accelerations(const LinearSystem& sys, const GiNaC::exmap& va
 double to_double(const GiNaC::ex& e);
 Eigen::MatrixXd to_eigen(const GiNaC::matrix& m);
 
+// The matrix at numeric parameter values, exact where the values are (evalf where a special
+// function leaves a symbolic value).
+GiNaC::matrix numeric_matrix(const GiNaC::matrix& m, const GiNaC::exmap& values);
+
 }  // namespace eomc

@@ -94,6 +94,13 @@ inline std::vector<std::map<std::string, std::string>> read_csv(const std::strin
   return rows;
 }
 
+// The first line of `text` at or after `from` that starts with `prefix` (empty when none).
+inline std::string line_starting(const std::string& text, const std::string& prefix, size_t from = 0) {
+  size_t at = text.find(prefix, from);
+  while (at != std::string::npos && at > 0 && text[at - 1] != '\n') at = text.find(prefix, at + 1);
+  return at == std::string::npos ? std::string() : text.substr(at, text.find('\n', at) - at);
+}
+
 inline std::string data_path(const std::string& rel) { return std::string(EOMC_TEST_DATA) + "/" + rel; }
 inline std::string source_path(const std::string& rel) { return std::string(EOMC_SOURCE_DIR) + "/" + rel; }
 

@@ -58,9 +58,8 @@ TEST(MarkdownFormat, TractorShowsSymbolicEntries) {
   // eq 122 / TRB C(10,10): K(x10,x10) = K33 + KA1 + KA2 with KA1 = 12EI/L53^3, KA2 = 12EI/L37^3.
   size_t k_section = r.out.find("## K:");
   ASSERT_NE(k_section, std::string::npos);
-  size_t row = r.out.find("| x10 | x10 | `", k_section);
-  ASSERT_NE(row, std::string::npos);
-  std::string entry = r.out.substr(row, r.out.find('\n', row) - row);
+  std::string entry = line_starting(r.out, "| x10 | x10 | `", k_section);
+  ASSERT_FALSE(entry.empty());
   EXPECT_NE(entry.find("K33"), std::string::npos) << entry;
   EXPECT_NE(entry.find("L53^(-3)"), std::string::npos) << entry;  // factor order follows GiNaC hashing
   EXPECT_NE(entry.find("L37^(-3)"), std::string::npos) << entry;

@@ -24,6 +24,13 @@ ex value_at(const ex& e, const GiNaC::exmap& values) { return e.subs(values).nor
 
 bool numerically_zero(const ex& e, const GiNaC::exmap& values) { return value_at(e, values).is_zero(); }
 
+// A body's reference position of G (the caller checks that it has one).
+Vec3 reference_position(const SymbolTable& sym, const Body& body) {
+  Vec3 pos;
+  for (int k = 0; k < 3; ++k) pos[k] = sym.parse((*body.position)[k], scope_parameters, fmt::format("body '{}' position", body.name));
+  return pos;
+}
+
 // The bonds of the connections: relative displacement (and rotation) of the two points in the
 // directions the connection does not allow.
 void connection_rows(const BondReduction& b, std::vector<BondRow>& rows) {
@@ -62,9 +69,8 @@ void check_coincidence(const BondReduction& b) {
         known = false;
         break;
       }
-      Vec3 r = kin.position(p);
-      for (int k = 0; k < 3; ++k)
-        at[i][k] = sym.parse((*body->position)[k], scope_parameters, fmt::format("body '{}' position", body->name)) + r[k];
+      Vec3 g = reference_position(sym, *body), r = kin.position(p);
+      for (int k = 0; k < 3; ++k) at[i][k] = g[k] + r[k];
     }
     if (!known) continue;
     for (int k = 0; k < 3; ++k) {
@@ -105,16 +111,11 @@ void equation_rows(const BondReduction& b, std::vector<BondRow>& rows) {
   }
 }
 
-std::string names_of(const std::vector<std::string>& v) {
-  std::string s;
-  for (const auto& n : v) s += (s.empty() ? "" : ", ") + n;
-  return s;
-}
-
 // Gauss-Jordan on the bond rows, exact and symbolic; pivots are chosen among the dependent
 // columns (or, when eomc chooses, among all columns from the last coordinate back, so that the
 // model's first coordinates stay generalized) and must be non-zero at the parameter values.
-void eliminate(BondReduction& b, const GiNaC::exmap& values) {
+// `rows` is a working copy: it ends in reduced row echelon form.
+void eliminate(BondReduction& b, std::vector<BondRow> rows, const GiNaC::exmap& values) {
   const SymbolTable& sym = *b.symbols;
   const size_t n = sym.n_coordinates();
   std::vector<std::string> names = sym.coordinate_names();
@@ -123,7 +124,6 @@ void eliminate(BondReduction& b, const GiNaC::exmap& values) {
     for (size_t j = 0; j < n; ++j)
       may_pivot[j] = std::find(b.generalized.begin(), b.generalized.end(), names[j]) == b.generalized.end();
   }
-  std::vector<BondRow>& rows = b.rows;
   std::vector<int> pivot_of_row(rows.size(), -1);
   std::vector<bool> pivoted(n, false);
   for (size_t r = 0; r < rows.size(); ++r) {
@@ -159,7 +159,7 @@ void eliminate(BondReduction& b, const GiNaC::exmap& values) {
       }
       throw ModelError(rows[r].loc, fmt::format("bond {} restricts the generalized coordinates ({}): they are not "
                                                 "independent under the bonds; make one of them dependent",
-                                                rows[r].name, names_of(left)));
+                                                rows[r].name, fmt::join(left, ", ")));
     }
     pivot_of_row[r] = best;
     pivoted[best] = true;
@@ -229,9 +229,8 @@ std::unique_ptr<BondReduction> reduce_bonds(const Model& model, const std::map<s
   connection_rows(*b, rows);
   equation_rows(*b, rows);
   if (rows.empty()) throw ModelError(b->model->bonds->loc, "[bonds] is given but the model has no connection or bond equation");
-  b->rows = rows;
-  eliminate(*b, b->symbols->parameter_values());
-  b->rows = std::move(rows);  // keep the bonds as written for printing
+  b->rows = rows;  // kept as written, for printing
+  eliminate(*b, std::move(rows), b->symbols->parameter_values());
   return b;
 }
 
@@ -254,20 +253,16 @@ GiNaC::exmap rename_symbols(const SymbolTable& from, const SymbolTable& to) {
   return m;
 }
 
-GiNaC::matrix congruent(const BondReduction& b, const GiNaC::matrix& A, const SymbolTable& to) {
-  GiNaC::matrix r = b.W.transpose().mul(A).mul(b.W);
-  GiNaC::exmap m = rename_symbols(*b.symbols, to);
-  for (unsigned i = 0; i < r.rows(); ++i)
-    for (unsigned j = 0; j < r.cols(); ++j) r(i, j) = r(i, j).subs(m).normal();
-  return r;
-}
-
 GiNaC::matrix transposed_times(const BondReduction& b, const GiNaC::matrix& B, const SymbolTable& to) {
   GiNaC::matrix r = b.W.transpose().mul(B);
   GiNaC::exmap m = rename_symbols(*b.symbols, to);
   for (unsigned i = 0; i < r.rows(); ++i)
     for (unsigned j = 0; j < r.cols(); ++j) r(i, j) = r(i, j).subs(m).normal();
   return r;
+}
+
+GiNaC::matrix congruent(const BondReduction& b, const GiNaC::matrix& A, const SymbolTable& to) {
+  return transposed_times(b, A.mul(b.W), to);
 }
 
 namespace {
@@ -351,8 +346,7 @@ std::vector<RigidMotion> rigid_motions(const SymbolTable& sym, const Kinematics&
   unsigned row = 0;
   for (const auto& body : model.bodies) {
     const auto& bm = kin.body(body.name);
-    Vec3 pos;
-    for (int i = 0; i < 3; ++i) pos[i] = sym.parse((*body.position)[i], scope_parameters, "body '" + body.name + "' position");
+    Vec3 pos = reference_position(sym, body);
     for (int i = 0; i < 6; ++i, ++row) {
       const ex& motion = i < 3 ? bm.translation[i] : bm.rotation[i - 3];
       // Down to plain parameters: consistency may hold only through a definition (d2 = d - d1).

@@ -318,13 +318,8 @@ std::vector<EmittedFile> emit_model(const Derivation& d, const std::string& bann
   body += assign("Byd", L.B_road_rate);
   body += assign("BF", L.B_load);
   if (!condensed.empty()) {
-    auto list = [](const std::vector<size_t>& v) {
-      std::string out;
-      for (size_t i : v) out += fmt::format("{}{}", out.empty() ? "" : ", ", i);
-      return out;
-    };
     body += "  // Static condensation of the massless coordinates (they carry no damping: eomc checks).\n";
-    body += fmt::format("  const std::vector<int> dyn{{{}}}, con{{{}}};\n", list(dynamic), list(condensed));
+    body += fmt::format("  const std::vector<int> dyn{{{}}}, con{{{}}};\n", fmt::join(dynamic, ", "), fmt::join(condensed, ", "));
     body += "  const Eigen::MatrixXd T = K(dyn, con) * K(con, con).fullPivLu().inverse();  // K_dc K_cc^-1\n";
     body += "  By = (By(dyn, Eigen::all) - T * By(con, Eigen::all)).eval();\n";
     body += "  BF = (BF(dyn, Eigen::all) - T * BF(con, Eigen::all)).eval();\n";

@@ -50,11 +50,7 @@ std::string format_modes(const Model& model, const ModesReport& r) {
                                 model.file, r.case_name.empty() ? "" : " [" + r.case_name + "]", r.coordinates.size(),
                                 r.modes.zero_modes, r.modes.zero_tolerance, r.modes.residual);
   if (r.zero_names.known && r.modes.zero_modes > 0) {
-    auto list = [](const std::vector<std::string>& v) {
-      std::string s;
-      for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
-      return s.empty() ? std::string("none") : s;
-    };
+    auto list = [](const std::vector<std::string>& v) { return v.empty() ? std::string("none") : fmt::format("{}", fmt::join(v, ", ")); };
     out += fmt::format("zero modes: {} rigid-body ({}), {} stiffness-free ({}){}\n", r.zero_names.rigid.size(), list(r.zero_names.rigid),
                        r.zero_names.stiffness_free.size(), list(r.zero_names.stiffness_free),
                        r.zero_names.unexplained > 0 ? fmt::format(", {} unnamed (a mechanism)", r.zero_names.unexplained) : "");

@@ -44,10 +44,9 @@ CheckReport check(const Derivation& d, int points) {
 
 bool check_bonds(const Derivation& d, std::string& report) {
   const BondReduction& b = *d.bonds;
-  std::string redundant;
-  for (const auto& r : b.redundant) redundant += (redundant.empty() ? "" : ", ") + r;
+  std::string redundant = b.redundant.empty() ? "none" : fmt::format("{}", fmt::join(b.redundant, ", "));
   report = fmt::format("  bonds: {} equations of rank {} (redundant: {}); {} geometric -> {} generalized coordinates ({})\n",
-                       b.rows.size(), b.rank, redundant.empty() ? "none" : redundant, b.geometric.coordinates.size(),
+                       b.rows.size(), b.rank, redundant, b.geometric.coordinates.size(),
                        b.generalized.size(), b.chosen_by_eomc ? "chosen by eomc" : "named in the model");
   struct Pair {
     const char* name;

@@ -224,22 +224,9 @@ TEST(Tram, ForceVectorIsEq311) {
 // Eq 3.1 (with its sign misprint corrected): W^T E W, W^T D W, W^T U W and W^T F are the
 // generalized Lagrange matrices that eomc derives in the generalized coordinates directly.
 TEST(Tram, GeneralizedMatricesAreTheCongruentGeometricOnes) {
-  const auto& d = tram();
-  const auto& b = bonds();
-  struct Pair {
-    const GiNaC::matrix* geometric;
-    const GiNaC::matrix* generalized;
-    bool square;
-  };
-  for (Pair p : {Pair{&b.geometric.M, &d.lagrange.M, true}, Pair{&b.geometric.C, &d.lagrange.C, true},
-                 Pair{&b.geometric.K, &d.lagrange.K, true}, Pair{&b.geometric.B_load, &d.lagrange.B_load, false}}) {
-    GiNaC::matrix t = p.square ? eomc::congruent(b, *p.geometric, *d.symbols) : eomc::transposed_times(b, *p.geometric, *d.symbols);
-    ASSERT_EQ(t.rows(), p.generalized->rows());
-    ASSERT_EQ(t.cols(), p.generalized->cols());
-    for (unsigned i = 0; i < t.rows(); ++i)
-      for (unsigned j = 0; j < t.cols(); ++j)
-        EXPECT_TRUE(d.symbols->without_derived(t(i, j) - (*p.generalized)(i, j)).normal().is_zero()) << i << "," << j;
-  }
+  std::string report;
+  EXPECT_TRUE(eomc::check_bonds(tram(), report)) << report;
+  EXPECT_NE(report.find("eq 3.1: W^T E W, W^T D W, W^T U W and W^T F equal the generalized M, C, K and B_F"), std::string::npos) << report;
 }
 
 TEST(Tram, CheckReportsBothRoutesIdentical) {
@@ -431,9 +418,8 @@ TEST(TramPrint, MarkdownAndJsonShowWAndTheGeometricMatrices) {
   EXPECT_NE(md.out.find("Redundant bonds (they follow from the others): joint_B.y."), std::string::npos);
   size_t u = md.out.find("## U: potential energy matrix");
   ASSERT_NE(u, std::string::npos);
-  size_t row = md.out.find("| 1 x_P | 24 phiz_1 | `", u);
-  ASSERT_NE(row, std::string::npos);
-  std::string line = md.out.substr(row, md.out.find('\n', row) - row);
+  std::string line = line_starting(md.out, "| 1 x_P | 24 phiz_1 | `", u);
+  ASSERT_FALSE(line.empty());
   EXPECT_NE(line.find("| 5.7e+06 |"), std::string::npos) << line;
   EXPECT_NE(md.out.find("| z_L | phiy_L | `"), std::string::npos);
   EXPECT_NE(md.out.find("## K: stiffness matrix"), std::string::npos);

@@ -22,14 +22,14 @@ endfunction()
 # The model file to plain data (the IR with source locations), `when` conditions, and the
 # symbol table: one GiNaC symbol per parameter, coordinate, input and interaction force.
 eomc_stage(model
-  SOURCES model_error.cpp source_file.cpp load_model.cpp read_symbol_tables.cpp read_bodies.cpp read_elements.cpp
+  SOURCES model_error.cpp source_file.cpp load_model.cpp read_symbol_tables.cpp read_bodies.cpp read_elements.cpp read_force_laws.cpp
           read_joints_and_loads.cpp condition_syntax.cpp conditions.cpp symbols.cpp expression_parser.cpp
           special_functions.cpp evaluate.cpp
   PUBLIC_LIBS eomc_runtime PkgConfig::GINAC fmt::fmt tomlplusplus::tomlplusplus)
 
 # The equations: kinematics, the Lagrange and Newton-Euler routes, bonds, exact solution.
 eomc_stage(derive
-  SOURCES linear_form.cpp kinematics.cpp lagrange_route.cpp newton_euler_route.cpp newton_euler_elements.cpp bonds.cpp gauss_jordan.cpp
+  SOURCES linear_form.cpp kinematics.cpp lagrange_route.cpp newton_euler_route.cpp newton_euler_elements.cpp bonds.cpp force_laws.cpp gauss_jordan.cpp
           solve.cpp pipeline.cpp
   BELOW model
   PUBLIC_LIBS Eigen3::Eigen)
@@ -48,7 +48,7 @@ eomc_stage(output
 # The command line and the commands that use the runtime (simulate, modes, sweeps).
 eomc_stage(commands
   SOURCES scenario.cpp compile_model.cpp simulate_command.cpp modes_command.cpp topology_cache.cpp ranks.cpp sweep.cpp
-          study.cpp frf_command.cpp road_file.cpp psd_command.cpp cli.cpp
+          study.cpp frf_command.cpp road_file.cpp psd_command.cpp statics_command.cpp cli.cpp
   BELOW output
   PUBLIC_LIBS CLI11::CLI11 ${CMAKE_DL_LIBS})
 if(MPI_CXX_FOUND)

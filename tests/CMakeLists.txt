@@ -21,6 +21,7 @@ add_executable(eomc_tests
   test_sweep.cpp
   test_study.cpp
   test_frequency_response.cpp
+  test_force_laws.cpp
   test_hardening.cpp
   test_output_safety.cpp)
 target_link_libraries(eomc_tests PRIVATE eomc_generator eomc_runtime eomc_model_tractor GTest::gtest_main nlohmann_json::nlohmann_json)

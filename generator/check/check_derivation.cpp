@@ -8,6 +8,9 @@
 namespace eomc {
 
 CheckReport check(const Derivation& d, int points) {
+  // With gravity or force laws, the routes' own systems: the weights and the lever arms of the
+  // tensions are compared there (the linearization is one function applied to both).
+  if (d.nonlinear) return check_routes(*d.symbols, *d.kinematics, d.energies, d.nonlinear->lagrange, d.nonlinear->newton, points);
   return check_routes(*d.symbols, *d.kinematics, d.energies, d.lagrange, d.newton, points);
 }
 

@@ -20,6 +20,7 @@
 #include "commands/modes_command.hpp"
 #include "commands/psd_command.hpp"
 #include "commands/simulate_command.hpp"
+#include "commands/statics_command.hpp"
 #include "commands/study.hpp"
 #include "commands/sweep.hpp"
 #include "derive/pipeline.hpp"
@@ -221,6 +222,15 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   psd->add_option("--set", psd_sets, "override a parameter: NAME=VALUE (repeatable)");
   psd->add_flag("--skip-check", psd_req.skip_check, "do not compare the two routes first");
 
+  StaticsRequest statics_req;
+  std::vector<std::string> statics_sets;
+  CLI::App* statics = app.add_subcommand("statics", "static equilibrium under gravity: deflections, element forces, contact loads");
+  statics->add_option("model", statics_req.model_path, "model file (TOML)")->required();
+  statics->add_option("--format", statics_req.format, "table (default), csv or json");
+  statics->add_option("-o,--output", statics_req.output, "write to this file instead of standard output");
+  statics->add_option("--set", statics_sets, "override a parameter: NAME=VALUE (repeatable)");
+  statics->add_flag("--skip-check", statics_req.skip_check, "do not compare the two routes first");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -265,6 +275,10 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
       if (frf_req.output_dir.empty())
         frf_req.output_dir = (std::filesystem::path("out") / std::filesystem::path(frf_req.model_path).stem() / "frf").string();
       return frf_command(frf_req, out, err);
+    }
+    if (statics->parsed()) {
+      statics_req.overrides = parse_overrides(statics_sets);
+      return run_statics(statics_req, out, err);
     }
     if (psd->parsed()) {
       psd_req.overrides = parse_overrides(psd_sets);

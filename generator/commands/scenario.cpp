@@ -48,7 +48,11 @@ Scenario load_scenario_from_string(const std::string& source, const std::string&
   if (!head) throw ModelError({path, 1, 1}, "missing [scenario] table");
   const auto& t = r.table_of(*head, "[scenario]");
   s.loc = r.loc(*head);
-  r.only_keys(t, {"title", "duration", "step", "method", "output_every", "rtol", "atol", "outputs", "plot"}, "[scenario]");
+  r.only_keys(t, {"title", "duration", "step", "method", "output_every", "rtol", "atol", "outputs", "plot", "linearized"}, "[scenario]");
+  if (auto n = t.get("linearized")) {
+    if (!n->is_boolean()) r.fail(r.loc(*n), "linearized must be true or false");
+    s.linearized = n->as_boolean()->get();
+  }
   s.title = r.opt_string(t, "title", "[scenario]");
   if (auto n = t.get("duration")) s.duration = number_of(r, *n, "duration");
   if (auto n = t.get("step")) s.step = number_of(r, *n, "step");
@@ -118,7 +122,11 @@ Scenario load_scenario_from_string(const std::string& source, const std::string&
       const auto& ct = *n.as_table();
       ScenarioCase c;
       c.loc = r.loc(n);
-      r.only_keys(ct, {"name", "parameters", "method", "step"}, "a case");
+      r.only_keys(ct, {"name", "parameters", "method", "step", "linearized"}, "a case");
+      if (auto n = ct.get("linearized")) {
+        if (!n->is_boolean()) r.fail(r.loc(*n), "linearized must be true or false");
+        c.linearized = n->as_boolean()->get();
+      }
       c.name = r.string_of(r.need(ct, "name", "a case", c.loc), "case name");
       if (!detail::valid_name(c.name)) r.fail(r.loc(*ct.get("name")), fmt::format("invalid case name '{}'", c.name));
       if (!names.insert(c.name).second) r.fail(r.loc(*ct.get("name")), fmt::format("duplicate case '{}'", c.name));
@@ -141,7 +149,7 @@ Scenario load_scenario_from_string(const std::string& source, const std::string&
       s.cases.push_back(std::move(c));
     }
   }
-  if (s.cases.empty()) s.cases.push_back({"nominal", {}, std::nullopt, std::nullopt, s.loc});
+  if (s.cases.empty()) s.cases.push_back({"nominal", {}, std::nullopt, std::nullopt, std::nullopt, s.loc});
   if (const toml::node* rn = doc.get("road")) {
     const auto& rt_ = r.table_of(*rn, "[road]");
     ScenarioRoad road;
@@ -197,7 +205,7 @@ std::vector<std::pair<std::string, std::map<std::string, GiNaC::numeric>>> param
 
 CompiledInputs compile_inputs(const Scenario& s, const SymbolTable& symbols) {
   const auto& road = symbols.road_names();
-  const auto& loads = symbols.load_names();
+  const std::vector<std::string> loads(symbols.load_names().begin(), symbols.load_names().begin() + static_cast<long>(symbols.n_load_inputs()));
   CompiledInputs out;
   out.programs.resize(2 * road.size() + loads.size());
   GiNaC::symbol t("t");

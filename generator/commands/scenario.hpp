@@ -27,6 +27,7 @@ struct ScenarioCase {
   std::map<std::string, std::string> parameters;  // exact decimal overrides
   std::optional<std::string> method;
   std::optional<double> step;
+  std::optional<bool> linearized;
   SourceLoc loc;
 };
 
@@ -52,6 +53,9 @@ struct Scenario {
   std::vector<ScenarioInput> inputs;
   std::vector<ScenarioCase> cases;   // at least one ("nominal" when the file gives none)
   std::optional<ScenarioRoad> road;
+  // A model with force laws runs nonlinear (its laws in the RHS, from the static equilibrium)
+  // unless the scenario or a case says linearized = true: the model about its equilibrium.
+  bool linearized = false;
   SourceLoc loc;
 };
 

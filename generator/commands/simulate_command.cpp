@@ -15,11 +15,13 @@
 #include "commands/compile_model.hpp"
 #include "commands/road_file.hpp"
 #include "commands/scenario.hpp"
+#include "commands/statics_command.hpp"
 #include "derive/pipeline.hpp"
 #include "derive/solve.hpp"
 #include "eomc/svg_plot.hpp"
 #include "model/load_model.hpp"
 #include "model/model_error.hpp"
+#include "output/model_program.hpp"
 #include "output/output_files.hpp"
 
 namespace eomc {
@@ -109,6 +111,16 @@ std::vector<CaseRun> run_scenario(const SimulateRequest& req, const Model& base,
     report_sanity_warnings(d, warnings);
     if (!warnings.str().empty()) err << fmt::format("eomc simulate [{}]:\n", c.name) << warnings.str();
     if (!req.skip_check) require_identical_routes(d, 2);
+    const bool linearized = c.linearized.value_or(sc.linearized);
+    if (d.nonlinear && d.symbols->has_nonlinear_elements() && !linearized) {
+      if (req.compile)
+        throw unsupported(c.loc, fmt::format("case '{}': --compile for a model with force laws (it runs interpreted; or give the case "
+                                             "linearized = true)", c.name));
+      std::shared_ptr<const rt::RoadSynthesis> road;
+      if (sc.road) road = std::make_shared<rt::RoadSynthesis>(synthesize_scenario_road(sc, d));
+      throw unsupported(c.loc, "simulate of a model with force laws (next commit)");  // TEMP-NL
+      continue;
+    }
     const SolvedSystem& s = d.solved;
     const Eigen::Index n = static_cast<Eigen::Index>(s.n());
     Eigen::MatrixXd G = to_eigen(s.G);
@@ -165,6 +177,19 @@ std::vector<CaseRun> run_scenario(const SimulateRequest& req, const Model& base,
       }
       run.columns.push_back(name);
     }
+    // A model under gravity reports its forces in total, as its nonlinear runs do: the static
+    // forces (eomc statics) plus the dynamic ones about the equilibrium.
+    std::vector<double> static_force(outs.size(), 0.0);
+    if (d.nonlinear) {
+      auto program = std::make_shared<const rt::NonlinearProgram>(compile_nonlinear_program(d));
+      rt::ForceLawModel model(program);
+      Eigen::VectorXd xs = static_state_of(d, model);
+      std::vector<double> u(static_cast<size_t>(model.n_inputs()), 0.0), z(static_cast<size_t>(model.n_outputs()));
+      model.outputs(0, xs.data(), u.data(), z.data());
+      for (size_t k = 0; k < outs.size(); ++k)
+        for (int j = 0; outs[k].first < 0 && j < model.n_outputs(); ++j)
+          if (run.columns[k] == model.output_name(j)) static_force[k] = z[static_cast<size_t>(j)];
+    }
     run.result = rt::simulate(p, o);
     if (req.progress) err << "\n";
     if (run.result.status != rt::StepStatus::ok)
@@ -173,7 +198,8 @@ std::vector<CaseRun> run_scenario(const SimulateRequest& req, const Model& base,
       std::vector<double> row{smp.t};
       Eigen::VectorXd w(2 * n + m);
       w << smp.x, smp.u;
-      for (const auto& [idx, force] : outs) row.push_back(idx >= 0 ? smp.x[idx] : force.dot(w));
+      for (size_t k = 0; k < outs.size(); ++k)
+        row.push_back(outs[k].first >= 0 ? smp.x[outs[k].first] : static_force[k] + outs[k].second.dot(w));
       run.rows.push_back(std::move(row));
     }
     runs.push_back(std::move(run));
@@ -207,6 +233,21 @@ int simulate_command(const SimulateRequest& req, std::ostream& out, std::ostream
       csv += "\n";
     }
     files.push_back({dir / (run.name + ".csv"), csv});
+    if (run.nonlinear) {
+      // Every switching event, and each contact's loss intervals: located (adaptive, CVODE) or
+      // the step that crossed it (fixed step).
+      std::string ev = "event,time,direction,located,step_start\n";
+      for (const auto& e : run.events)
+        ev += fmt::format("{},{:.12g},{},{},{:.12g}\n", run.event_names[static_cast<size_t>(e.event)], e.t, e.rising ? "engage" : "release",
+                          e.located ? "yes" : "no", e.step_start);
+      files.push_back({dir / (run.name + "_events.csv"), ev});
+      std::string loss = "contact,lifted_from,lifted_to,duration\n";
+      for (const auto& l : run.loss_intervals)
+        if (run.event_names[static_cast<size_t>(l.event)].ends_with(" contact"))
+          loss += fmt::format("{},{:.12g},{:.12g},{:.12g}\n", run.event_names[static_cast<size_t>(l.event)], l.t_begin, l.t_end,
+                            l.t_end - l.t_begin);
+      files.push_back({dir / (run.name + "_loss.csv"), loss});
+    }
   }
   if (!sc.plot.empty()) {
     rt::Figure fig;
@@ -227,9 +268,13 @@ int simulate_command(const SimulateRequest& req, std::ostream& out, std::ostream
           throw ModelError({sc.file, sc.loc.line, sc.loc.column}, fmt::format("plot '{}' is not among the outputs", coord));
         size_t j = static_cast<size_t>(col - run.columns.begin()) + 1;
         rt::Series series{run.name, {}, {}, dashes[k % 4]};
-        for (const auto& row : run.rows) {
+        // A nonlinear run draws every integration step, not the output samples.
+        auto tc = std::find(run.coordinates.begin(), run.coordinates.end(), coord);
+        const bool steps = run.nonlinear && tc != run.coordinates.end();
+        const size_t jt = static_cast<size_t>(tc - run.coordinates.begin()) + 1;
+        for (const auto& row : steps ? run.trace : run.rows) {
           series.x.push_back(row[0]);
-          series.y.push_back(row[j]);
+          series.y.push_back(row[steps ? jt : j]);
         }
         panel.series.push_back(std::move(series));
       }
@@ -238,9 +283,23 @@ int simulate_command(const SimulateRequest& req, std::ostream& out, std::ostream
     files.push_back({dir / "plot.svg", rt::render_svg(fig)});
   }
   write_files_atomically(files);  // all or nothing, also on SIGINT/SIGTERM
-  for (const auto& run : runs)
+  for (const auto& run : runs) {
     out << fmt::format("case {}: {} steps by {}, {} samples -> {}\n", run.name, run.result.steps, run.method,
                        run.rows.size(), (dir / (run.name + ".csv")).string());
+    if (!run.nonlinear) continue;
+    bool lifted = false;
+    for (const auto& l : run.loss_intervals) {
+      if (!run.event_names[static_cast<size_t>(l.event)].ends_with(" contact")) continue;
+      lifted = true;
+      out << fmt::format("  {} lifted from t = {:.6f} to {:.6f} s ({:.1f} ms)\n", run.event_names[static_cast<size_t>(l.event)], l.t_begin,
+                         l.t_end, 1e3 * (l.t_end - l.t_begin));
+    }
+    if (!lifted) out << "  every contact held\n";
+    long unlocated = std::count_if(run.events.begin(), run.events.end(), [](const rt::ContactEvent& e) { return !e.located; });
+    if (unlocated > 0)
+      out << fmt::format("  {} events stepped across by the fixed-step method (times are the crossing steps' ends; dopri5 or cvode "
+                         "locate them)\n", unlocated);
+  }
   if (!sc.plot.empty()) out << "plot: " << (dir / "plot.svg").string() << "\n";
   out << (req.compile ? "solver: the emitted C++, compiled on the fly\n" : "solver: the derived matrices in process (add --compile for the emitted C++)\n");
   return exit_ok;

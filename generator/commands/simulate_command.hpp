@@ -11,6 +11,7 @@
 #include "commands/scenario.hpp"
 #include "derive/pipeline.hpp"
 #include "eomc/road_synthesis.hpp"
+#include "eomc/nonlinear_model.hpp"
 #include "eomc/simulation.hpp"
 #include "model/model_ir.hpp"
 
@@ -34,6 +35,15 @@ struct CaseRun {
   rt::SimulationResult result;
   std::vector<std::string> columns;        // output names
   std::vector<std::vector<double>> rows;   // t then the outputs, per sample
+  // A nonlinear run (a model with force laws): the coordinates as deviations from the static
+  // equilibrium at every integration step (what the plots draw), the switching functions'
+  // events and each contact's loss intervals.
+  bool nonlinear = false;
+  std::vector<std::string> coordinates;            // of the trace
+  std::vector<std::vector<double>> trace;          // t then every coordinate, per step
+  std::vector<std::string> event_names;
+  std::vector<rt::ContactEvent> events;
+  std::vector<rt::LossInterval> loss_intervals;
 };
 
 // Runs every case of the scenario. Throws ModelError for bad input or a failed run (the
@@ -53,6 +63,12 @@ std::map<std::string, GiNaC::numeric> case_overrides(const SimulateRequest& req,
 // The scenario's [road] synthesized for a derivation: the road file's PSD and wheels, the wheel
 // inputs' columns in the model's input order [y..., y_dot..., F...].
 rt::RoadSynthesis synthesize_scenario_road(const Scenario& scenario, const Derivation& d);
+
+// One case of a model with force laws, integrated nonlinear from its static equilibrium
+// (commands/nonlinear_case.cpp): coordinates as deviations from that equilibrium, interaction
+// forces in total (static and dynamic), and a column "<contact>.in_contact" per contact.
+CaseRun run_nonlinear_case(const SimulateRequest& req, const Scenario& sc, const ScenarioCase& c, const Derivation& d,
+                           std::shared_ptr<const rt::RoadSynthesis> road);
 
 // The command: runs, then writes <dir>/<case>.csv and <dir>/plot.svg through temporary files
 // and renames, only when every case succeeded. Returns the exit code.

@@ -64,15 +64,14 @@ struct EnergyBuilder {
   void spring(const Element& e, const Spring& s) {
     EnergyPart& part = begin("element", e.name, e.loc);
     std::string who = fmt::format("element '{}'", e.name);
-    Vec3 d = axis_vector(s.direction);
-    ex geometric = dot(kin.displacement(s.ends[1]), d) - dot(kin.displacement(s.ends[0]), d);
-    ex elong = deflection(s.deflection, geometric, who + " deflection", e.loc);
-    if (s.input) {
-      // The ground end moves by the input along the direction.
-      ex y = sym.road_input(*s.input);
-      elong += s.ends[0].is_ground() ? -y : y;
+    ex elong = spring_elongation(sym, kin, e, s);
+    if (s.nonlinear()) {
+      // The tension T of a force law does the virtual work -T de: Q_r = -T de/dq_r.
+      ex T = sym.element_force(e.name);
+      const int sense = s.law ? s.law->orientation : 1;  // the extension is sense * elong
+      for (size_t r = 0; r < sym.n_coordinates(); ++r) part.Q[r] += -T * sense * linear_coefficient(elong, sym.x(r));
+      return;
     }
-    require_linear_form(elong, with_road(sym), e.loc, who + " elongation");
     ex k = parse_param(s.stiffness, who + " stiffness");
     part.V += GiNaC::numeric(1, 2) * k * GiNaC::pow(elong, 2);
     if (s.damping) {
@@ -147,6 +146,20 @@ struct EnergyBuilder {
     part.V += GiNaC::numeric(1, 2) * (d.transpose().mul(K).mul(d))(0, 0);
   }
 
+  // The weight m g of every body at its G, by virtual work (the potential -m g.u_G).
+  void weights() {
+    if (!sym.has_gravity()) return;
+    Vec3 g;
+    for (int i = 0; i < 3; ++i)
+      g[i] = sym.parse((*sym.model().gravity)[i], scope_parameters, fmt::format("[model] gravity along {}", axis_letter(i)));
+    for (const Body& b : sym.model().bodies) {
+      EnergyPart& part = begin("body", b.name + " (weight)", b.loc);
+      const auto& bm = kin.body(b.name);
+      for (size_t r = 0; r < sym.n_coordinates(); ++r)
+        for (int i = 0; i < 3; ++i) part.Q[r] += sym.gravity() * bm.mass * g[i] * linear_coefficient(bm.translation[i], sym.x(r));
+    }
+  }
+
   void loads() {
     for (const Load& l : sym.model().loads) {
       EnergyPart& part = begin("load", l.name, l.loc);
@@ -176,6 +189,27 @@ struct EnergyBuilder {
 
 }  // namespace
 
+GiNaC::ex spring_elongation(const SymbolTable& sym, const Kinematics& kin, const Element& e, const Spring& s) {
+  std::string who = fmt::format("element '{}'", e.name);
+  Vec3 d = axis_vector(s.direction);
+  ex geometric = dot(kin.displacement(s.ends[1]), d) - dot(kin.displacement(s.ends[0]), d);
+  ex elong;
+  if (!s.deflection) {
+    require_linear_form(geometric, sym.coordinates(), e.loc, who + " deflection");
+    elong = geometric;
+  } else {
+    elong = sym.parse(*s.deflection, scope_parameters | scope_coordinates, who + " deflection");
+    require_linear_form(elong, sym.coordinates(), s.deflection->loc, who + " deflection");
+  }
+  if (s.input) {
+    // The ground end moves by the input along the direction.
+    ex y = sym.road_input(*s.input);
+    elong += s.ends[0].is_ground() ? -y : y;
+  }
+  require_linear_form(elong, with_road(sym), e.loc, who + " elongation");
+  return elong;
+}
+
 GiNaC::ex torsion_stiffness(const SymbolTable& sym, const Torsion& t, const std::string& who) {
   if (t.stiffness) return sym.parse(*t.stiffness, scope_parameters, who + " stiffness");
   return sym.parse(*t.JG, scope_parameters, who + " JG") / sym.parse(*t.length, scope_parameters, who + " length");
@@ -202,6 +236,7 @@ Energies lagrange_energies(const SymbolTable& symbols, const Kinematics& kin) {
     else if (auto t = std::get_if<Torsion>(&e.kind)) b.torsion(e, *t);
     else if (auto b2 = std::get_if<Beam2>(&e.kind)) b.beam2(e, *b2);
   }
+  b.weights();
   b.loads();
   Energies& en = b.out;
   en.Q.assign(symbols.n_coordinates(), 0);

@@ -40,6 +40,10 @@ LinearSystem lagrange_equations(const SymbolTable& symbols, const Energies& ener
 LinearSystem lagrange_equations(const SymbolTable& symbols, const GiNaC::ex& T, const GiNaC::ex& V,
                                 const GiNaC::ex& F, const std::vector<GiNaC::ex>& Q);
 
+// A spring's elongation: its explicit deflection, else the points' relative motion along its
+// direction, plus the road input that moves a ground end; checked to be a linear form.
+GiNaC::ex spring_elongation(const SymbolTable& symbols, const Kinematics& kin, const Element& e, const Spring& s);
+
 // The stiffness of a torsion element: `stiffness`, or JG/L of a section.
 GiNaC::ex torsion_stiffness(const SymbolTable& symbols, const Torsion& t, const std::string& who);
 

@@ -84,6 +84,7 @@ class NewtonEulerBuilder {
   void beam2(const Element& e, const Beam2& b);
   void connection(const Connection& c);
   void load(const Load& l);
+  void weights();
 
   const SymbolTable& sym_;
   const Kinematics& kin_;

@@ -34,6 +34,24 @@ void NewtonEulerBuilder::spring(const Element& e, const Spring& s) {
   std::string who = fmt::format("element '{}'", e.name);
   ex k = sym_.parse(s.stiffness, scope_parameters, who + " stiffness");
   ex c = s.damping ? sym_.parse(*s.damping, scope_parameters, who + " damping") : ex(0);
+  if (s.nonlinear()) {
+    // A force law (loader: always with ends): its tension T pulls the second end back along d.
+    // With positive = "compression" the extension runs against d: the tension pushes instead.
+    ex T = (s.law ? s.law->orientation : 1) * sym_.element_force(e.name);
+    ex f = unknown(e.name);
+    rows_.push_back({fmt::format("force law of element '{}'", e.name), f + T});
+    std::vector<ex> Q(n_, 0);
+    Vec3 d = axis_vector(s.direction);
+    for (int end = 0; end < 2; ++end) {
+      const PointRef& p = s.ends[end];
+      if (p.is_ground()) continue;
+      Vec3 r = kin_.position(p);
+      loads_[p.body].at(r, scale(end == 1 ? f : -f, d));
+      accumulate(Q, generalized(p.body, r, scale(end == 1 ? -T : T, d), {0, 0, 0}));
+    }
+    add_part("element", e.name, Q);
+    return;
+  }
   if (!s.has_ends) {
     ex elong = sym_.parse(*s.deflection, scope_parameters | scope_coordinates, who + " deflection") + input_motion(s);
     shared_force(e.name, elong, -k * elong - c * sym_.rate_of(elong));
@@ -232,6 +250,19 @@ void NewtonEulerBuilder::connection(const Connection& c) {
       if (!pb.is_ground()) loads_[pb.body].couple(e);
       if (!pa.is_ground()) loads_[pa.body].couple(neg(e));
     }
+  }
+}
+
+// The weight m g of every body, at its G.
+void NewtonEulerBuilder::weights() {
+  if (!sym_.has_gravity()) return;
+  Vec3 g;
+  for (int i = 0; i < 3; ++i)
+    g[i] = sym_.parse((*sym_.model().gravity)[i], scope_parameters, fmt::format("[model] gravity along {}", axis_letter(i)));
+  for (const Body& b : sym_.model().bodies) {
+    Vec3 w = scale(sym_.gravity() * kin_.body(b.name).mass, g);
+    loads_[b.name].at({0, 0, 0}, w);
+    add_part("body", b.name + " (weight)", generalized(b.name, {0, 0, 0}, w, {0, 0, 0}));
   }
 }
 

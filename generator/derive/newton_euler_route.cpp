@@ -47,6 +47,7 @@ NewtonEulerResult NewtonEulerBuilder::build() {
   }
   for (const Connection& c : m.connections) connection(c);
   for (const Load& l : m.loads) load(l);
+  weights();
   guides();
   bodies();
   if (out_.full_system) assemble_interaction_system();

@@ -24,6 +24,23 @@ Derivation derive_model(Model model, const std::map<std::string, GiNaC::numeric>
   d.kinematics = std::make_unique<Kinematics>(*d.symbols);
   d.energies = lagrange_energies(*d.symbols, *d.kinematics);
   d.lagrange = lagrange_equations(*d.symbols, d.energies);
+  const bool nonlinear = d.symbols->has_gravity() || d.symbols->has_nonlinear_elements();
+  if (nonlinear) {
+    d.newton = derive_newton_euler(*d.symbols, *d.kinematics);
+    // The routes' systems stay for the check and nonlinear runs; the commands that need a
+    // linear model get the one about the static equilibrium.
+    auto nl = std::make_unique<Derivation::Nonlinear>();
+    const GiNaC::exmap values = d.symbols->parameter_values();
+    nl->elements = nonlinear_elements(*d.symbols, *d.kinematics);
+    nl->statics = static_equilibrium(*d.symbols, d.lagrange, nl->elements, values);
+    nl->tangents = law_tangents(nl->elements, nl->statics, values);
+    nl->lagrange = d.lagrange;
+    nl->newton = d.newton;
+    d.lagrange = linearize(nl->lagrange, *d.symbols, nl->elements, nl->tangents);
+    d.newton.system = linearize(nl->newton.system, *d.symbols, nl->elements, nl->tangents);
+    if (d.newton.full_system) d.newton.interactions = linearize(nl->newton.interactions, *d.symbols, nl->elements, nl->tangents);
+    d.nonlinear = std::move(nl);
+  }
   std::vector<SourceLoc> locs;
   std::vector<bool> massless;
   for (const auto& c : d.model->coordinates) {
@@ -31,7 +48,7 @@ Derivation derive_model(Model model, const std::map<std::string, GiNaC::numeric>
     massless.push_back(c.massless);
   }
   d.solved = solve_accelerations(d.lagrange, d.symbols->parameter_values(), SourceLoc{d.model->file, 0, 0}, locs, massless);
-  d.newton = derive_newton_euler(*d.symbols, *d.kinematics);
+  if (!nonlinear) d.newton = derive_newton_euler(*d.symbols, *d.kinematics);
   return d;
 }
 

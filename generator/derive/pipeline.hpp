@@ -6,6 +6,7 @@
 #include <string>
 
 #include "derive/bonds.hpp"
+#include "derive/force_laws.hpp"
 #include "derive/kinematics.hpp"
 #include "derive/lagrange_route.hpp"
 #include "derive/linear_system.hpp"
@@ -26,6 +27,18 @@ struct Derivation {
   Energies energies;
   LinearSystem lagrange;
   NewtonEulerResult newton;
+  // A model with gravity or nonlinear springs: the routes' own systems, with the weight and the
+  // tensions as load columns (what the check compares; what a nonlinear run integrates), the
+  // static equilibrium and the tangents. `lagrange` and `newton` above are then the system
+  // linearized about that equilibrium, which every linear command uses.
+  struct Nonlinear {
+    std::vector<NonlinearElement> elements;
+    LinearSystem lagrange;
+    NewtonEulerResult newton;
+    StaticEquilibrium statics;
+    std::vector<LawTangent> tangents;
+  };
+  std::unique_ptr<Nonlinear> nonlinear;
   // The system at the model's parameter values, solved for the accelerations. Solving is
   // part of deriving: a model whose mass matrix is singular is rejected by every command.
   SolvedSystem solved;

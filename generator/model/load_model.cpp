@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 #include <set>
 
 #include <fmt/format.h>
@@ -71,11 +72,13 @@ void require_counts_within_limits(const Model& m) {
   require_at_most(m.loads, max_model_items, "loads");
 }
 
-ModelBuilder::ModelBuilder(const toml::table& doc, const std::string& file) : doc_(doc), r_(file) { m_.file = file; }
+ModelBuilder::ModelBuilder(const toml::table& doc, const std::string& file, int depth) : doc_(doc), r_(file), depth_(depth) {
+  m_.file = file;
+}
 
 Model ModelBuilder::build() {
   r_.only_keys(doc_, {"model", "parameters", "derived", "coordinates", "inputs", "bodies",
-                      "elements", "connections", "loads", "bonds"},
+                      "elements", "connections", "loads", "bonds", "amend"},
                "the model file");
   read_header();
   read_parameters();
@@ -87,7 +90,32 @@ Model ModelBuilder::build() {
   read_connections();
   read_loads();
   read_bonds();
+  read_amendments();
+  check_switches();
   return std::move(m_);
+}
+
+// [model] extends = "base.toml": the base model's items first, with their own locations; this
+// file's names share the base's name space, and its [parameters] may give base parameters new
+// values. A chain of extensions is limited (and a cycle is one).
+void ModelBuilder::extend(const std::string& base_text, const SourceLoc& at) {
+  namespace fs = std::filesystem;
+  fs::path base = fs::path(m_.file).parent_path() / base_text;
+  if (depth_ >= max_extends_depth)
+    r_.fail(at, fmt::format("'extends' nests more than {} files deep (a cycle?)", max_extends_depth));
+  std::optional<std::string> text = read_whole_file(base.string());
+  if (!text) r_.fail(at, fmt::format("cannot open the model file '{}' that this one extends", base.string()));
+  toml::table doc = parse_toml_document(*text, base.string());
+  Model b = ModelBuilder(doc, base.string(), depth_ + 1).build();
+  b.source_text = *text;
+  std::string file = m_.file;
+  m_ = std::move(b);
+  m_.extends = base.string();
+  m_.file = file;
+  for (const auto& p : m_.parameters) symbols_.emplace(p.name, p.loc);
+  for (const auto& d : m_.derived) symbols_.emplace(d.name, d.loc);
+  for (const auto& c : m_.coordinates) symbols_.emplace(c.name, c.loc);
+  for (const auto& i : m_.inputs) symbols_.emplace(i.name, i.loc);
 }
 
 // Whole-file errors (a missing table) point at the file's first line.
@@ -108,13 +136,15 @@ void ModelBuilder::read_header() {
   const toml::node* n = doc_.get("model");
   if (!n) r_.fail(file_loc(), "missing [model] table");
   const auto& t = r_.table_of(*n, "[model]");
-  r_.only_keys(t, {"name", "title", "units", "length_unit"}, "[model]");
+  r_.only_keys(t, {"name", "title", "units", "length_unit", "extends", "gravity"}, "[model]");
+  if (const toml::node* ex = t.get("extends")) extend(r_.string_of(*ex, "[model] extends"), r_.loc(*ex));
   m_.name = r_.string_of(r_.need(t, "name", "[model]", r_.loc(*n)), "model name");
+  if (const toml::node* g = t.get("gravity")) m_.gravity = r_.vec3_of(*g, "[model] gravity");
   if (!valid_name(m_.name) || reserved_name(m_.name))
     r_.fail(r_.loc(*t.get("name")), fmt::format("invalid model name '{}'", m_.name));
-  m_.title = r_.opt_string(t, "title", "[model]");
-  m_.units = r_.opt_string(t, "units", "[model]");
-  m_.length_unit = r_.opt_string(t, "length_unit", "[model]");
+  if (t.get("title")) m_.title = r_.opt_string(t, "title", "[model]");
+  if (t.get("units")) m_.units = r_.opt_string(t, "units", "[model]");
+  if (t.get("length_unit")) m_.length_unit = r_.opt_string(t, "length_unit", "[model]");
   if (const toml::node* lu = t.get("length_unit")) {
     static const char* known[] = {"m", "cm", "mm", "ft", "in"};
     if (std::find(std::begin(known), std::end(known), m_.length_unit) == std::end(known))
@@ -190,7 +220,8 @@ Model load_model_from_string(const std::string& text, const std::string& path) {
   toml::table doc = parse_toml_document(text, path);
   Model m = detail::ModelBuilder(doc, path).build();
   detail::require_counts_within_limits(m);
-  m.source_text = text;
+  // An extension's bytes follow its base's: both are hashed into emitted code.
+  m.source_text = m.extends.empty() ? text : m.source_text + "\n" + text;
   return m;
 }
 

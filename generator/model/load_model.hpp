@@ -16,6 +16,7 @@ inline constexpr size_t max_model_file_bytes = 4u << 20;  // 4 MiB
 inline constexpr size_t max_model_coordinates = 1000;
 inline constexpr size_t max_model_items = 10000;          // bodies, elements, parameters, ... each
 inline constexpr int max_dotted_key_parts = 64;           // a.b.c = ... (toml++ recurses on them)
+inline constexpr int max_extends_depth = 8;              // [model] extends chains
 
 // The file-level limits of a model or scenario file (size, dotted-key depth), checked before
 // toml++ parses it; ModelError at the culprit.

@@ -17,7 +17,7 @@ bool reserved_name(const std::string& s);
 
 class ModelBuilder {
  public:
-  ModelBuilder(const toml::table& doc, const std::string& file);
+  ModelBuilder(const toml::table& doc, const std::string& file, int depth = 0);
   Model build();
 
  private:
@@ -25,6 +25,7 @@ class ModelBuilder {
   SourceLoc file_loc() const;
   void claim_symbol(const std::string& name, const SourceLoc& at, const char* what);
   void read_header();
+  void extend(const std::string& base, const SourceLoc& at);
   const toml::array* array_of_tables(const char* key) const;
 
   // read_symbol_tables.cpp
@@ -44,6 +45,12 @@ class ModelBuilder {
   Beam read_beam(const toml::table& t, const std::string& where, const SourceLoc& at);
   Beam2 read_beam2(const toml::table& t, const std::string& where, const SourceLoc& at);
   Torsion read_torsion(const toml::table& t, const std::string& where, const SourceLoc& at);
+  // read_force_laws.cpp: nonlinear laws on springs, [[amend]] of a base model's elements, and
+  // the check that every switch names a contact.
+  void read_law_keys(const toml::table& t, Spring& s, const std::string& where);
+  ForceLaw read_law(const toml::node& n, const std::string& where);
+  void read_amendments();
+  void check_switches();
 
   // read_joints_and_loads.cpp
   void read_connections();
@@ -54,6 +61,7 @@ class ModelBuilder {
   Reader r_;
   Model m_;
   std::map<std::string, SourceLoc> symbols_;
+  int depth_ = 0;  // how many files extend this one (cycle guard)
 };
 
 }  // namespace eomc::detail

@@ -95,6 +95,33 @@ struct Axis {
   std::string str() const { return std::string(sign < 0 ? "-" : "+") + "XYZ"[index]; }
 };
 
+// A nonlinear force law of a spring: its tension T (positive pulls the ends together) as a
+// function of its elongation e, measured from the unstressed reference, and of e'. The spring's
+// stiffness k and damping c are the law's linear terms:
+//   contact             T = min(k e + c e', 0) while e < 0 (pushes, never pulls), else 0
+//   gap                 no force while the clearance is open: T = k (e -+ clearance) + c e' beyond
+//                       it, on the `side`s given (a bump stop)
+//   progressive         T = k e + a2 e^2 + a3 e^3 + ... + c e' (coefficients a2, a3, ...)
+//   asymmetric_damping  T = k e + c_bound e' for e' < 0 (compression), c_rebound e' for e' > 0
+//   expression          T = the expression, of parameters, e and e_dot (smooth)
+enum class LawKind { contact, gap, progressive, asymmetric_damping, expression };
+
+struct ForceLaw {
+  LawKind kind = LawKind::contact;
+  SourceLoc loc;
+  // +1: the spring's elongation as the model defines it (its deflection, or the points' motion
+  // along `direction`) is positive in extension; -1 (`positive = "compression"`): in
+  // compression (a tyre along a downward Z). The law is applied to the extension.
+  int orientation = 1;
+  std::optional<ExprText> clearance;         // gap
+  bool compression_side = true, tension_side = true;  // gap: the sides with a stop
+  std::vector<ExprText> coefficients;        // progressive: of e^2, e^3, ...
+  std::optional<ExprText> bound, rebound;    // asymmetric_damping
+  std::optional<ExprText> force;             // expression
+};
+
+const char* law_kind_name(LawKind k);
+
 // Linear spring-damper along a global axis. Elongation = u(second end) - u(first end) along the
 // axis, minus the road input that moves a ground end.
 struct Spring {
@@ -106,6 +133,12 @@ struct Spring {
   std::optional<std::string> input;  // road input moving the ground end
   SourceLoc input_loc;
   std::optional<ExprText> deflection;  // explicit elongation before the input (else from points)
+  std::optional<ForceLaw> law;         // nonlinear: the force law instead of Hooke's
+  // A contact element whose lift-off switches this spring off (a tyre's lateral springs carry
+  // nothing while its vertical one has left the ground).
+  std::optional<std::string> switched_by;
+  SourceLoc switched_by_loc;
+  bool nonlinear() const { return law.has_value() || switched_by.has_value(); }
 };
 
 // Massless cantilever section clamped to `root`'s body, carrying `tip`'s body at its free end.
@@ -207,6 +240,11 @@ struct Model {
   std::vector<Connection> connections;
   std::vector<Load> loads;
   std::optional<Bonds> bonds;
+  // [model] gravity: the acceleration of gravity in the model's axes and units. With it the
+  // coordinates are measured from the unstressed reference and eomc finds the static equilibrium.
+  std::optional<Vec3Text> gravity;
+  // [model] extends: the model file this one adds to (its items keep their own locations).
+  std::string extends;
   // Set on the model rewritten in the generalized coordinates: its connections carry the bonds'
   // reactions, which may be statically indeterminate (two ball joints on one hinge line).
   bool reduced_from_bonds = false;

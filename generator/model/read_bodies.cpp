@@ -9,8 +9,10 @@ namespace eomc::detail {
 
 void ModelBuilder::read_bodies() {
   const toml::array* a = array_of_tables("bodies");
+  if (!a && !m_.extends.empty()) return;  // the base model's
   if (!a) r_.fail(file_loc(), "the model has no [[bodies]]");
   std::set<std::string> names;
+  for (const Body& b : m_.bodies) names.insert(b.name);  // a base model's
   for (const toml::node& n : *a) {
     const auto& t = *n.as_table();
     Body b;

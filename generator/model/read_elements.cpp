@@ -17,6 +17,7 @@ void ModelBuilder::read_elements() {
   const toml::array* a = array_of_tables("elements");
   if (!a) return;
   std::set<std::string> names;
+  for (const Element& e : m_.elements) names.insert(e.name);  // a base model's
   for (const toml::node& n : *a) {
     const auto& t = *n.as_table();
     Element e;
@@ -43,7 +44,8 @@ void ModelBuilder::read_elements() {
 }
 
 Spring ModelBuilder::read_spring(const toml::table& t, const std::string& where, const SourceLoc& at) {
-  r_.only_keys(t, {"name", "kind", "when", "negative", "ends", "direction", "stiffness", "damping", "input", "deflection"}, where);
+  r_.only_keys(t, {"name", "kind", "when", "negative", "ends", "direction", "stiffness", "damping", "input", "deflection", "law", "switched_by"},
+               where);
   Spring s;
   // Without ends the spring acts on its explicit deflection only (e.g. between massless
   // nodes); both routes then share that description.
@@ -76,6 +78,7 @@ Spring ModelBuilder::read_spring(const toml::table& t, const std::string& where,
     if (s.has_ends && !s.ends[0].is_ground() && !s.ends[1].is_ground())
       r_.fail(s.input_loc, fmt::format("{}: a road input needs a ground end", where));
   }
+  read_law_keys(t, s, where);
   return s;
 }
 

@@ -1,6 +1,8 @@
 // The model file's symbol tables: [parameters], [derived], [coordinates] and [inputs], in file order.
 #include "model/model_builder.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 namespace eomc::detail {
@@ -12,7 +14,10 @@ void ModelBuilder::read_parameters() {
     Parameter p;
     p.name = k->str();
     p.loc = r_.loc(*k);
-    claim_symbol(p.name, p.loc, "parameter");
+    // An extension may give a base model's parameter a new value (a variant of the model).
+    auto base = std::find_if(m_.parameters.begin(), m_.parameters.end(), [&](const Parameter& q) { return q.name == p.name; });
+    bool overrides = !m_.extends.empty() && base != m_.parameters.end();
+    if (!overrides) claim_symbol(p.name, p.loc, "parameter");
     std::string where = fmt::format("parameter '{}'", p.name);
     if (v->is_number()) {
       p.exact_value = r_.exact_decimal(*v, where);
@@ -26,6 +31,13 @@ void ModelBuilder::read_parameters() {
       p.tex = r_.opt_string(*t, "tex", where);
     } else {
       r_.fail(r_.loc(*v), fmt::format("{} must be a number or a table with a value", where));
+    }
+    if (overrides) {
+      if (p.unit.empty()) p.unit = base->unit;
+      if (p.description.empty()) p.description = base->description;
+      if (p.tex.empty()) p.tex = base->tex;
+      *base = std::move(p);
+      continue;
     }
     m_.parameters.push_back(std::move(p));
   }
@@ -56,6 +68,7 @@ void ModelBuilder::read_derived() {
 
 void ModelBuilder::read_coordinates() {
   const toml::node* n = doc_.get("coordinates");
+  if (!n && !m_.extends.empty()) return;  // the base model's
   if (!n) r_.fail(file_loc(), "missing [coordinates] table");
   for (auto [k, v] : r_.ordered(r_.table_of(*n, "[coordinates]"))) {
     Coordinate c;

@@ -130,6 +130,20 @@ SymbolTable::SymbolTable(const Model& model, const std::map<std::string, GiNaC::
     std::string tex = in.tex.empty() ? default_tex(in.name) : in.tex;
     ydot_.emplace_back(in.name + "_dot", "\\dot{" + tex + "}");
   }
+  // Load columns that are not inputs, after the load inputs: the weight, then the tension of
+  // every nonlinear spring. Not in the name table: no expression may use them.
+  n_load_inputs_ = f_.size();
+  if (model.gravity) {
+    f_.emplace_back("gravity", "\\mathrm{gravity}");
+    f_names_.push_back("gravity");
+  }
+  for (const auto& e : model.elements) {
+    const Spring* sp = std::get_if<Spring>(&e.kind);
+    if (!sp || !sp->nonlinear()) continue;
+    element_force_index_[e.name] = f_.size();
+    f_.emplace_back(e.name + ".force", "T_{\\mathrm{" + e.name + "}}");
+    f_names_.push_back(e.name + ".force");
+  }
   // Interaction unknowns of the Newton-Euler route, last, in model order.
   auto add_interaction = [&](const std::string& name, const std::string& owner) {
     interaction_index_[name] = interactions_.size();
@@ -187,6 +201,15 @@ const GiNaC::symbol& SymbolTable::interaction(const std::string& name) const {
   return interactions_.at(interaction_index_.at(name)).sym;
 }
 
+const GiNaC::symbol& SymbolTable::gravity() const {
+  if (!model_.gravity) throw std::out_of_range("the model has no gravity");
+  return f_[n_load_inputs_];
+}
+
+const GiNaC::symbol& SymbolTable::element_force(const std::string& element) const {
+  return f_.at(element_force_index_.at(element));
+}
+
 const GiNaC::symbol& SymbolTable::road_input(const std::string& name) const {
   for (size_t i = 0; i < y_names_.size(); ++i)
     if (y_names_[i] == name) return y_[i];
@@ -219,6 +242,11 @@ std::string allowed_words(unsigned scope) {
 }  // namespace
 
 GiNaC::ex SymbolTable::parse(const ExprText& e, unsigned scope, const std::string& what) const {
+  return parse_with(e, scope, what, {});
+}
+
+GiNaC::ex SymbolTable::parse_with(const ExprText& e, unsigned scope, const std::string& what,
+                                  const std::map<std::string, GiNaC::ex>& locals) const {
   auto at = [&](size_t offset) {
     SourceLoc l = e.loc;
     l.column += static_cast<int>(offset);
@@ -226,6 +254,7 @@ GiNaC::ex SymbolTable::parse(const ExprText& e, unsigned scope, const std::strin
   };
   // Every name is checked where it stands, so that the message says which one is wrong.
   auto resolve = [&](const std::string& name, size_t start) -> GiNaC::ex {
+    if (auto local = locals.find(name); local != locals.end()) return local->second;
     auto it = table_.find(name);
     if (it == table_.end()) {
       // A name a false `when` condition removed: say so instead of "unknown".

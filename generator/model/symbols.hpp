@@ -44,6 +44,10 @@ class SymbolTable {
   // Unknown names, names outside the scope and syntax errors throw ModelError at the
   // offending column.
   GiNaC::ex parse(const ExprText& e, unsigned scope, const std::string& what) const;
+  // The same, with `locals` (names that stand for the given expressions, such as a force law's
+  // e and e_dot) resolved before the model's names.
+  GiNaC::ex parse_with(const ExprText& e, unsigned scope, const std::string& what,
+                       const std::map<std::string, GiNaC::ex>& locals) const;
 
   const Model& model() const { return model_; }
   size_t n_coordinates() const { return x_.size(); }
@@ -61,6 +65,15 @@ class SymbolTable {
   const std::vector<std::string>& road_names() const { return y_names_; }
   const std::vector<std::string>& load_names() const { return f_names_; }
   std::vector<std::string> coordinate_names() const;
+
+  // loads() and load_names() go on past the load inputs with columns that are not inputs: the
+  // weight "gravity" (1 in a run from the unstressed reference, 0 about equilibrium) when the
+  // model has gravity, then the tension "<element>.force" of every nonlinear spring.
+  size_t n_load_inputs() const { return n_load_inputs_; }
+  bool has_gravity() const { return model_.gravity.has_value(); }
+  const GiNaC::symbol& gravity() const;
+  const GiNaC::symbol& element_force(const std::string& element) const;
+  bool has_nonlinear_elements() const { return !element_force_index_.empty(); }
 
   // Any symbol of the model by name (throws std::out_of_range if absent).
   const GiNaC::symbol& named(const std::string& name) const { return table_.at(name).sym; }
@@ -120,6 +133,8 @@ class SymbolTable {
   std::vector<std::string> plain_names_;
   std::vector<InteractionSymbol> interactions_;
   std::map<std::string, size_t> interaction_index_;
+  std::map<std::string, size_t> element_force_index_;  // into f_
+  size_t n_load_inputs_ = 0;
   std::vector<GiNaC::numeric> plain_values_;
   GiNaC::exmap derived_, to_rates_;
 };

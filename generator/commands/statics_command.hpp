@@ -1,0 +1,31 @@
+// eomc statics: the static equilibrium under gravity, with the force laws (a contact's preload
+// comes from it): every coordinate's static deflection from the unstressed reference, every
+// interaction force (springs, sections, joints) and every contact's load.
+#pragma once
+
+#include <map>
+#include <ostream>
+#include <string>
+
+#include <ginac/ginac.h>
+
+#include "derive/pipeline.hpp"
+#include "eomc/force_law_model.hpp"
+
+namespace eomc {
+
+struct StaticsRequest {
+  std::string model_path, format = "table", output;
+  std::map<std::string, GiNaC::numeric> overrides;
+  bool skip_check = false;
+};
+
+// The static state of a nonlinear model: x = [q_s; 0] in the dynamic coordinates, found by the
+// runtime's Newton iteration (rt::static_state) from the derivation's own (derive/force_laws):
+// the two must agree. Throws ModelError when there is no equilibrium.
+Eigen::VectorXd static_state_of(const Derivation& d, const rt::ForceLawModel& model);
+
+// Runs the command; returns the exit code.
+int run_statics(const StaticsRequest& request, std::ostream& out, std::ostream& err);
+
+}  // namespace eomc

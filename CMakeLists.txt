@@ -39,6 +39,9 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
+# CVODE (BDF with a dense Jacobian and root finding) for stiff nonlinear runs: Debian's
+# libsundials-dev ships SUNDIALSConfig.cmake with these imported targets.
+find_package(SUNDIALS 6 REQUIRED CONFIG COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
 if(EOMC_MPI)
   find_package(MPI COMPONENTS CXX)  # optional: eomc builds and runs without it
 endif()

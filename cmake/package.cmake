@@ -19,7 +19,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/eomcConfig.cmake ${CMAKE_CURRENT_BINAR
 
 # The .deb: Depends are the shared libraries the eomc command links, as dpkg-shlibdeps finds
 # them (libginac11, libcln6, libfmt9, libstdc++6, ...), and the -dev packages a consumer's build
-# needs for eomc::runtime's public dependencies and the generated code (Eigen, fmt) and a
+# needs for eomc::runtime's public dependencies and the generated code (Eigen, fmt, SUNDIALS) and a
 # compiler for `eomc simulate --compile`.
 set(CPACK_PACKAGE_NAME eomc)
 set(CPACK_PACKAGE_VENDOR "eomc")
@@ -30,6 +30,6 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_STRIP_FILES ON)  # the command without its debug information (the static library keeps its symbols)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "libeigen3-dev, libfmt-dev, g++")
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libeigen3-dev, libfmt-dev, libsundials-dev, g++")
 set(CPACK_GENERATOR DEB)
 include(CPack)

@@ -1,4 +1,4 @@
-# The runtime: numeric side of eomc (Eigen, fmt; never GiNaC). Integrators, the simulation
+# The runtime: numeric side of eomc (Eigen, fmt, SUNDIALS CVODE; never GiNaC). Integrators, the simulation
 # driver, stability limits, input programs and plots; generated solvers link only this.
 # In-tree and installed it is eomc::runtime; its headers are included as "eomc/....hpp".
 add_library(eomc_runtime STATIC
@@ -7,6 +7,10 @@ add_library(eomc_runtime STATIC
   eomc/lti_exponential.cpp
   eomc/stability.cpp
   eomc/simulation.cpp
+  eomc/nonlinear_run.cpp
+  eomc/nonlinear_simulation.cpp
+  eomc/cvode_integration.cpp
+  eomc/jacobian_check.cpp
   eomc/expression_program.cpp
   eomc/svg_plot.cpp
   eomc/modal_analysis.cpp
@@ -21,7 +25,8 @@ add_library(eomc::runtime ALIAS eomc_runtime)
 target_include_directories(eomc_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(eomc_runtime PUBLIC Eigen3::Eigen fmt::fmt Threads::Threads)
+target_link_libraries(eomc_runtime PUBLIC Eigen3::Eigen fmt::fmt Threads::Threads
+  SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
 set_target_properties(eomc_runtime PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME runtime)
 install(TARGETS eomc_runtime EXPORT eomc-targets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY eomc/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/eomc FILES_MATCHING PATTERN "*.hpp")

@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(build-essential cmake pkg-config ccache
           libginac-dev libcln-dev libeigen3-dev libfmt-dev
-          libtomlplusplus-dev libcli11-dev
+          libtomlplusplus-dev libcli11-dev libsundials-dev
           libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev
           libopenmpi-dev openmpi-bin
           pybind11-dev python3-dev python3-numpy python3-scipy python3-pytest

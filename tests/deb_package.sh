@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # CTest: builds the .deb with CPack from this build and checks its file list (the command, the
 # runtime library and headers, the CMake package) and its Depends (GiNaC, CLN, fmt runtime
-# libraries; Eigen and fmt -dev packages for consumers).
+# libraries; Eigen, fmt and SUNDIALS -dev packages for consumers).
 # Usage: deb_package.sh BUILD_DIR VERSION SOURCE_DIR
 set -euo pipefail
 build=$1 version=$2 source=$3
@@ -13,13 +13,14 @@ echo "built $(basename "$deb")"
 files=$(dpkg-deb -c "$deb" | awk '{print $6}')
 for f in ./usr/bin/eomc ./usr/lib/libeomc_runtime.a ./usr/include/eomc/simulation.hpp \
          ./usr/include/eomc/generated_model.hpp ./usr/include/eomc/python_model.hpp \
+         ./usr/include/eomc/nonlinear_model.hpp ./usr/include/eomc/nonlinear_simulation.hpp \
          ./usr/lib/cmake/eomc/eomcConfig.cmake ./usr/lib/cmake/eomc/eomcConfigVersion.cmake \
          ./usr/lib/cmake/eomc/eomc-targets.cmake ./usr/lib/cmake/eomc/eomc.cmake; do
   grep -qxF "$f" <<<"$files" || { echo "FAIL: $f missing from the package:" >&2; echo "$files" >&2; exit 1; }
 done
 depends=$(dpkg-deb -f "$deb" Depends)
 echo "Depends: $depends"
-for p in libginac11 libcln6 libfmt9 libeigen3-dev libfmt-dev; do
+for p in libginac11 libcln6 libfmt9 libeigen3-dev libfmt-dev libsundials-dev; do
   grep -qE "(^|, )$p( |,|$)" <<<"$depends" || { echo "FAIL: Depends lacks $p" >&2; exit 1; }
 done
 # The packaged command runs (unpacked, not installed: dpkg -i would change this machine's /usr).

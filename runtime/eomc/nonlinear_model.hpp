@@ -43,6 +43,9 @@ struct ContactEvent {
   bool rising = false;  // g went from < 0 to > 0 (a lifted contact touching down)
   bool located = true;  // false: a fixed-step method stepped across it (t is the step's end)
   double step_start = 0;  // the step that crossed it: [step_start, t]
+  // Fixed step: the root of g interpolated linearly over [step_start, t] (an estimate, not a
+  // located root); located events: equal to t.
+  double t_estimate = 0;
 };
 
 // The intervals where switching function k was negative (a contact lifted), from the events of a

@@ -9,3 +9,6 @@ target_compile_definitions(eomc_bench_runtime PRIVATE EOMC_SOURCE_DIR="${PROJECT
 add_executable(eomc_bench_frequency bench_frequency.cpp)
 target_link_libraries(eomc_bench_frequency PRIVATE eomc_generator benchmark::benchmark)
 target_compile_definitions(eomc_bench_frequency PRIVATE EOMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(eomc_bench_nonlinear bench_nonlinear.cpp)
+target_link_libraries(eomc_bench_nonlinear PRIVATE eomc_runtime benchmark::benchmark)
+target_include_directories(eomc_bench_nonlinear PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -1,0 +1,294 @@
+// The nonlinear simulation driver: dopri5 with event location on its dense output and restarts,
+// the fixed-step methods stepping across events, CVODE through its adapter; loss intervals.
+#include "eomc/nonlinear_simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "eomc/cvode_integration.hpp"
+#include "eomc/dormand_prince.hpp"
+#include "eomc/nonlinear_run.hpp"
+#include "eomc/runge_kutta.hpp"
+#include "eomc/stability.hpp"
+
+namespace eomc::rt {
+
+const char* nonlinear_method_name(NonlinearMethod m) {
+  switch (m) {
+    case NonlinearMethod::rkg: return "rkg";
+    case NonlinearMethod::rk4: return "rk4";
+    case NonlinearMethod::dopri5: return "dopri5";
+    case NonlinearMethod::cvode: return "cvode";
+  }
+  return "?";
+}
+
+bool parse_nonlinear_method(const std::string& name, NonlinearMethod& out) {
+  for (NonlinearMethod m : {NonlinearMethod::rkg, NonlinearMethod::rk4, NonlinearMethod::dopri5, NonlinearMethod::cvode})
+    if (name == nonlinear_method_name(m)) {
+      out = m;
+      return true;
+    }
+  return false;
+}
+
+const char* nonlinear_status_name(NonlinearStatus s) {
+  switch (s) {
+    case NonlinearStatus::ok: return "ok";
+    case NonlinearStatus::invalid_problem: return "invalid_problem";
+    case NonlinearStatus::rhs_failed: return "rhs_failed";
+    case NonlinearStatus::step_too_small: return "step_too_small";
+    case NonlinearStatus::blew_up: return "blew_up";
+    case NonlinearStatus::solver_failed: return "solver_failed";
+    case NonlinearStatus::too_many_steps: return "too_many_steps";
+  }
+  return "?";
+}
+
+std::vector<LossInterval> loss_intervals(const std::vector<double>& g0, const std::vector<ContactEvent>& events,
+                                         double t0, double t_end) {
+  std::vector<LossInterval> out;
+  for (int k = 0; k < static_cast<int>(g0.size()); ++k) {
+    bool lifted = !detail::contact_side(g0[static_cast<size_t>(k)]);
+    double begin = t0;
+    for (const ContactEvent& e : events) {
+      if (e.event != k || e.t > t_end) continue;
+      if (!e.rising && !lifted) {
+        lifted = true;
+        begin = e.t;
+      } else if (e.rising && lifted) {
+        lifted = false;
+        out.push_back({k, begin, e.t});
+      }
+    }
+    if (lifted) out.push_back({k, begin, t_end});
+  }
+  std::stable_sort(out.begin(), out.end(), [](const LossInterval& a, const LossInterval& b) { return a.t_begin < b.t_begin; });
+  return out;
+}
+
+namespace {
+
+using detail::contact_side;
+using detail::NonlinearRun;
+
+Rhs model_rhs(NonlinearRun& run) {
+  return [&run](double t, const Eigen::VectorXd& x, Eigen::VectorXd& dx) {
+    dx.resize(run.n);
+    return run.model.rhs(t, x.data(), run.inputs(t).data(), dx.data());
+  };
+}
+
+// The first time in (a, b] where switching function k is on the side opposite to its side at a,
+// on the dense output state_at: Illinois (modified regula falsi) keeping a bracket [a, b] with a
+// on the old side and b on the new one, to a width of tol. Returns b, the first point known to
+// be on the new side, so that a restart there sees the new side.
+double locate_root(NonlinearRun& run, int k, double a, double b, double ga, double gb,
+                   const std::function<Eigen::VectorXd(double)>& state_at, double tol) {
+  const bool old_side = contact_side(ga);
+  Eigen::VectorXd g;
+  int last = 0;  // which end moved last: -1 a, +1 b (the Illinois halving of the other end's value)
+  for (int iter = 0; iter < 200 && b - a > tol; ++iter) {
+    double c = gb != ga ? b - gb * (b - a) / (gb - ga) : 0.5 * (a + b);
+    // Keep c inside the bracket and away from its ends, so each iteration shrinks it.
+    const double margin = 0.25 * tol;
+    if (!(c > a + margin && c < b - margin)) c = 0.5 * (a + b);
+    if (c <= a || c >= b) break;  // the bracket is down to adjacent doubles
+    run.events(c, state_at(c), g);
+    const double gc = g[k];
+    if (contact_side(gc) == old_side) {
+      a = c;
+      ga = gc;
+      if (last == -1) gb *= 0.5;
+      last = -1;
+    } else {
+      b = c;
+      gb = gc;
+      if (last == 1) ga *= 0.5;
+      last = 1;
+    }
+  }
+  return b;
+}
+
+std::string dopri5_cause(StepStatus st) {
+  switch (st) {
+    case StepStatus::step_too_small: return "the step became too small for the tolerance";
+    case StepStatus::rhs_failed: return "the model's right-hand side failed";
+    case StepStatus::blew_up: return "the state is not finite";
+    case StepStatus::ok: break;
+  }
+  return "?";
+}
+
+NonlinearStatus from_step_status(StepStatus st) {
+  switch (st) {
+    case StepStatus::step_too_small: return NonlinearStatus::step_too_small;
+    case StepStatus::rhs_failed: return NonlinearStatus::rhs_failed;
+    case StepStatus::blew_up: return NonlinearStatus::blew_up;
+    case StepStatus::ok: break;
+  }
+  return NonlinearStatus::ok;
+}
+
+// The integration stops: t0, every breakpoint inside the span, t1.
+std::vector<double> stop_times(const NonlinearProblem& p) {
+  std::vector<double> stops;
+  for (double b : p.breakpoints)
+    if (b > p.t0 && b < p.t1) stops.push_back(b);
+  stops.push_back(p.t1);
+  std::sort(stops.begin(), stops.end());
+  stops.erase(std::unique(stops.begin(), stops.end()), stops.end());
+  return stops;
+}
+
+void run_dopri5(NonlinearRun& run) {
+  const NonlinearOptions& o = run.options;
+  DormandPrince54 dp(o.rtol, o.atol);
+  Rhs f = model_rhs(run);
+  double t = run.problem.t0;
+  Eigen::VectorXd x = run.problem.x0, x_start, g_now = run.g0, g_new, g_at;
+  long discarded = 0;  // steps that crossed a surface, replaced by steps to the event
+  auto dense = [&dp](double s) { return dp.interpolate(s); };
+  double h = o.h > 0 ? o.h : 0;
+  auto counters = [&] {
+    run.result.rejected_steps = dp.rejected_steps() + discarded;
+    run.result.rhs_evaluations = dp.rhs_evaluations();
+  };
+  for (double stop : stop_times(run.problem)) {
+    if (t > run.problem.t0) ++run.result.restarts;  // a breakpoint: no step straddles the kink of u
+    while (t < stop) {
+      if (o.max_step > 0 && h > o.max_step) h = o.max_step;
+      x_start = x;
+      const StepStatus st = dp.step(f, t, x, h, stop);
+      if (st != StepStatus::ok) {
+        counters();
+        return run.fail(from_step_status(st), t, dopri5_cause(st));
+      }
+      if (!run.count_step(t)) return counters();
+      run.events(t, x, g_new);
+      // The earliest root among the functions that changed side over the step.
+      const double a = dp.t_prev(), b = dp.t_curr();
+      double t_event = b;
+      bool crossed = false;
+      for (int k = 0; k < run.n_events; ++k) {
+        if (contact_side(g_new[k]) == contact_side(g_now[k])) continue;
+        const double tol = o.event_rtol * std::max(std::abs(b), b - a);
+        t_event = std::min(t_event, locate_root(run, k, a, b, g_now[k], g_new[k], dense, tol));
+        crossed = true;
+      }
+      if (crossed) {
+        // Restart from the event: the step that crossed is discarded and the integration steps
+        // again from its start to the event, entirely on the old side of the kink, where f is
+        // smooth (so the state there has the method's full order, which the dense output of the
+        // crossing step has not); the next step starts on the new side. Functions across at the
+        // event (simultaneous roots) are recorded there too.
+        --run.result.accepted_steps;
+        ++discarded;
+        t = a;
+        x = x_start;
+        double h_event = t_event - a;
+        while (t < t_event) {
+          const StepStatus sr = dp.step(f, t, x, h_event, t_event);
+          if (sr != StepStatus::ok) {
+            counters();
+            return run.fail(from_step_status(sr), t, dopri5_cause(sr));
+          }
+          if (!run.count_step(t)) return counters();
+          run.samples_until(t, [&](double s) { return s == t ? x : dp.interpolate(s); });
+          if (t < t_event) run.step_point(t, x);
+        }
+        run.events(t, x, g_at);
+        for (int k = 0; k < run.n_events; ++k)
+          if (contact_side(g_at[k]) != contact_side(g_now[k]))
+            run.result.events.push_back({k, t, contact_side(g_at[k]), true, a, t});
+        g_now = g_at;
+        ++run.result.restarts;
+      } else {
+        run.samples_until(t, [&](double s) { return s == t ? x : dp.interpolate(s); });
+        g_now = g_new;
+      }
+      run.step_point(t, x);
+      run.report_progress(t);
+    }
+  }
+  counters();
+  run.finish(t, x);
+}
+
+// The explanation of an explicit method's blow-up, from the Jacobian at the last finite state.
+std::string fixed_step_blow_up(NonlinearRun& run, double t, const Eigen::VectorXd& x) {
+  const NonlinearOptions& o = run.options;
+  Eigen::MatrixXd J(run.n, run.n);
+  if (run.model.jacobian(t, x.data(), run.inputs(t).data(), J.data()) != 0 || !J.allFinite())
+    return "the state is not finite (the model's Jacobian at the last finite state is not available)";
+  const StabilityLimit s = rk4_step_limit(J);
+  std::string out = fmt::format("the state is not finite; the Jacobian at the last finite state (t = {:.6g} s) has the largest "
+                                "eigenvalue magnitude {:.6g} 1/s",
+                                t, s.max_eigenvalue_magnitude);
+  if (s.system_unstable) return out + " and an eigenvalue with a positive real part (the model is locally unstable there)";
+  return out + fmt::format("; {} needs h < {:.6g} s there (given {:.6g} s); use a smaller step, dopri5 or cvode",
+                           nonlinear_method_name(o.method), s.h_max, o.h);
+}
+
+void run_fixed_step(NonlinearRun& run) {
+  const NonlinearOptions& o = run.options;
+  const NonlinearProblem& p = run.problem;
+  Rhs f = model_rhs(run);
+  RungeKuttaGill rkg(run.n);
+  ClassicRK4 rk4(run.n);
+  const long n_steps = std::max(1L, std::lround((p.t1 - p.t0) / o.h));
+  const long every = o.output_interval > 0 ? std::max(1L, std::lround(o.output_interval / o.h)) : 1;
+  double t = p.t0;
+  Eigen::VectorXd x = p.x0, x_prev, g_now = run.g0, g_new;
+  for (long k = 1; k <= n_steps; ++k) {
+    // The grid t0 + k h without drift; the last step ends on t1.
+    const double t_prev = t, t_target = k == n_steps ? p.t1 : p.t0 + static_cast<double>(k) * o.h;
+    x_prev = x;
+    const StepStatus st = o.method == NonlinearMethod::rkg ? rkg.step(f, t, x, t_target - t_prev)
+                                                           : rk4.step(f, t, x, t_target - t_prev);
+    t = t_target;
+    // Failures are reported at the last good point, t_prev.
+    if (st == StepStatus::rhs_failed)
+      return run.fail(NonlinearStatus::rhs_failed, t_prev, "the model's right-hand side failed");
+    if (st != StepStatus::ok || !x.allFinite())
+      return run.fail(NonlinearStatus::blew_up, t_prev, fixed_step_blow_up(run, t_prev, x_prev));
+    if (!run.count_step(t)) return;
+    run.events(t, x, g_new);
+    for (int e = 0; e < run.n_events; ++e) {
+      if (contact_side(g_new[e]) == contact_side(g_now[e])) continue;
+      // Stepped across: the crossing is somewhere in [t_prev, t]; g's linear interpolant places it.
+      const double est = t_prev + (t - t_prev) * g_now[e] / (g_now[e] - g_new[e]);
+      run.result.events.push_back({e, t, contact_side(g_new[e]), false, t_prev, std::clamp(est, t_prev, t)});
+    }
+    g_now = g_new;
+    run.step_point(t, x);
+    if (k % every == 0 && k != n_steps) run.sample(t, x);
+    run.report_progress(t);
+  }
+  run.result.rhs_evaluations = 4 * run.result.accepted_steps;
+  run.finish(t, x);
+}
+
+}  // namespace
+
+NonlinearResult simulate_nonlinear(const NonlinearModel& model, const NonlinearProblem& problem,
+                                   const NonlinearOptions& options) {
+  NonlinearResult result;
+  NonlinearRun run(model, problem, options, result);
+  if (!run.valid()) return result;
+  run.sample(problem.t0, problem.x0);
+  run.step_point(problem.t0, problem.x0);
+  switch (options.method) {
+    case NonlinearMethod::dopri5: run_dopri5(run); break;
+    case NonlinearMethod::rkg:
+    case NonlinearMethod::rk4: run_fixed_step(run); break;
+    case NonlinearMethod::cvode: detail::run_cvode(run); break;
+  }
+  return result;
+}
+
+}  // namespace eomc::rt

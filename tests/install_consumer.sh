@@ -2,7 +2,8 @@
 # CTest: installs this build into a temporary prefix, builds examples/consumer against it with
 # find_package(eomc) alone, runs it and compares the tractor's bump peaks with the in-tree
 # tractor_bump's, checks that a newer eomc regenerates the solvers; then a project whose model does not derive must fail to build with eomc's
-# file:line:col: error: line, and fail again on the next build (no stale solver links).
+# file:line:col: error: line, and fail again on the next build (no stale solver links); a nonlinear
+# model under the installed runtime's CVODE adapter (SUNDIALS found through eomc's package).
 # With a Python interpreter (the build's EOMC_PYTHON), also a solver module built by the installed
 # eomc_add_model(... PYTHON) is imported and used.
 # Usage: install_consumer.sh BUILD_DIR SOURCE_DIR TRACTOR_BUMP_EXE [PYTHON_EXE]
@@ -64,6 +65,62 @@ for attempt in 1 2; do
 done
 if ls "$tmp/bad/build"/libcar.a 2>/dev/null; then echo "FAIL: a library was built" >&2; exit 1; fi
 echo "bad model: the build failed twice with car.toml:$line: error"
+
+# The installed runtime's CVODE adapter: eomc::runtime brings SUNDIALS along (find_dependency), so
+# a project running a nonlinear model under CVODE needs find_package(eomc) alone. A falling mass
+# landing on a spring: the contact event at sqrt(2 h / g), h = 0.1 m, g = 9.81 m/s^2.
+mkdir -p "$tmp/nl"
+cat >"$tmp/nl/CMakeLists.txt" <<'CMAKE'
+cmake_minimum_required(VERSION 3.25)
+project(nl LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+find_package(eomc 0.2 REQUIRED)
+add_executable(nl nl.cpp)
+target_link_libraries(nl PRIVATE eomc::runtime)
+CMAKE
+cat >"$tmp/nl/nl.cpp" <<'CPP'
+#include <cmath>
+#include <cstdio>
+#include "eomc/nonlinear_simulation.hpp"
+struct Drop : eomc::rt::NonlinearModel {
+  const char* model_name() const override { return "drop"; }
+  int n_states() const override { return 2; }
+  int n_inputs() const override { return 0; }
+  int n_outputs() const override { return 0; }
+  const char* state_name(int) const override { return "z"; }
+  const char* input_name(int) const override { return ""; }
+  const char* output_name(int) const override { return ""; }
+  int rhs(double, const double* x, const double*, double* dx) const override {
+    dx[0] = x[1];
+    dx[1] = -9.81 + (x[0] < 0 ? -1e4 * x[0] : 0.0);
+    return 0;
+  }
+  int jacobian(double, const double* x, const double*, double* J) const override {
+    J[0] = 0, J[1] = x[0] <= 0 ? -1e4 : 0, J[2] = 1, J[3] = 0;
+    return 0;
+  }
+  void outputs(double, const double*, const double*, double*) const override {}
+  int n_events() const override { return 1; }
+  const char* event_name(int) const override { return "ground"; }
+  void events(double, const double* x, const double*, double* g) const override { g[0] = -x[0]; }
+};
+int main() {
+  Drop m;
+  eomc::rt::NonlinearProblem p;
+  p.x0 = Eigen::Vector2d(0.1, 0);
+  p.t1 = 0.2;
+  eomc::rt::NonlinearOptions o;
+  o.method = eomc::rt::NonlinearMethod::cvode;
+  auto r = eomc::rt::simulate_nonlinear(m, p, o);
+  if (r.status != eomc::rt::NonlinearStatus::ok || r.events.empty()) return 1;
+  const double want = std::sqrt(2 * 0.1 / 9.81);
+  std::printf("cvode landing at %.9f s (closed form %.9f s)\n", r.events[0].t, want);
+  return std::abs(r.events[0].t - want) < 1e-6 ? 0 : 1;
+}
+CPP
+cmake -S "$tmp/nl" -B "$tmp/nl/build" -DCMAKE_PREFIX_PATH="$tmp/prefix" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" >/dev/null
+cmake --build "$tmp/nl/build" -j2 >/dev/null
+"$tmp/nl/build/nl" || { echo "FAIL: the installed runtime's CVODE run" >&2; exit 1; }
 
 # The installed eomc_add_model(... PYTHON): the quarter car as a Python module.
 if [ -n "$python" ]; then

@@ -1,6 +1,8 @@
 // Time integration of a nonlinear model (rt::NonlinearModel) with contact events: the adaptive
 // method and CVODE locate each root of a switching function and restart there, so no step
-// straddles a kink of the force law; the fixed-step methods step across and say so.
+// straddles a kink of the force law; the fixed-step methods step across and say so. A root is
+// found when g has changed side at the ends of a step: a contact that closes and opens again
+// within one step goes unseen (bound the step with max_step if that matters).
 #pragma once
 
 #include <functional>
@@ -28,7 +30,8 @@ struct NonlinearProblem {
 
 struct NonlinearOptions {
   NonlinearMethod method = NonlinearMethod::dopri5;
-  double h = 1e-3;               // fixed step (rkg, rk4); first step tried by dopri5 (<= 0: HNW guess)
+  double h = 1e-3;               // fixed step (rkg, rk4); first step tried by dopri5 (<= 0: HNW
+                                 // guess); cvode chooses its own
   double output_interval = 0;    // samples at t0 + k * output_interval (0: every h); fixed-step
                                  // methods sample every round(output_interval / h)-th step
   double rtol = 1e-8, atol = 1e-10;  // dopri5, cvode
@@ -65,9 +68,11 @@ struct NonlinearResult {
                                         // event ends at the event (the restart point)
   std::vector<ContactEvent> events;     // in time order
   std::vector<LossInterval> loss_intervals;  // per switching function, in time order
-  long accepted_steps = 0;              // steps taken (dopri5, cvode: accepted; fixed: all)
-  long rejected_steps = 0;              // dopri5: error-test and rhs retries; cvode: error-test
-                                        // and Newton convergence failures
+  long accepted_steps = 0;              // the steps of the trace: fixed, all; dopri5, accepted
+                                        // and kept; cvode, one per CVode(CV_ONE_STEP) return
+  long rejected_steps = 0;              // dopri5: error-test and rhs retries, and the steps that
+                                        // crossed a surface (replaced by a step to the event);
+                                        // cvode: error-test and Newton convergence failures
   long rhs_evaluations = 0;
   long jacobian_evaluations = 0;        // cvode
   long restarts = 0;                    // dopri5, cvode: restarts at events and breakpoints

@@ -572,4 +572,27 @@ TEST(NonlinearSimulation, BadProblemAndFailingModelGiveADiagnosis) {
   }
 }
 
+// CVODE's failures reach the result as a status and a message with CVODE's flag; the step
+// limit stops any method with its own diagnosis.
+TEST(NonlinearSimulation, CvodeFailuresAndTheStepLimitAreDiagnosed) {
+  class NoJacobian : public LiftOffQuarterCar {
+   public:
+    int jacobian(double, const double*, const double*, double*) const override { return -1; }
+  } no_jacobian;
+  NonlinearResult r = simulate_nonlinear(no_jacobian, drop_problem(no_jacobian), adaptive(NonlinearMethod::cvode, 1e-8, 1e-10));
+  EXPECT_EQ(r.status, NonlinearStatus::solver_failed) << r.message;
+  EXPECT_NE(r.message.find("cvode stopped at t = "), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("CV_LSETUP_FAIL"), std::string::npos) << r.message;
+
+  LiftOffQuarterCar car;
+  for (NonlinearMethod m : {NonlinearMethod::rk4, NonlinearMethod::dopri5, NonlinearMethod::cvode}) {
+    NonlinearOptions o = adaptive(m, 1e-8, 1e-10);
+    o.max_steps = 20;
+    r = simulate_nonlinear(car, drop_problem(car), o);
+    EXPECT_EQ(r.status, NonlinearStatus::too_many_steps) << eomc::rt::nonlinear_method_name(m);
+    EXPECT_NE(r.message.find("more than 20 steps"), std::string::npos) << r.message;
+    EXPECT_LT(r.t_stop, t_end);
+  }
+}
+
 }  // namespace

@@ -24,7 +24,7 @@ endfunction()
 eomc_stage(model
   SOURCES model_error.cpp source_file.cpp load_model.cpp read_symbol_tables.cpp read_bodies.cpp read_elements.cpp
           read_joints_and_loads.cpp condition_syntax.cpp conditions.cpp symbols.cpp expression_parser.cpp
-          special_functions.cpp evaluate.cpp
+          special_functions.cpp evaluate.cpp beam_sections.cpp
   PUBLIC_LIBS eomc_runtime PkgConfig::GINAC fmt::fmt tomlplusplus::tomlplusplus)
 
 # The equations: kinematics, the Lagrange and Newton-Euler routes, bonds, exact solution.
@@ -47,7 +47,7 @@ eomc_stage(output
 
 # The command line and the commands that use the runtime (simulate, modes, sweeps).
 eomc_stage(commands
-  SOURCES scenario.cpp compile_model.cpp simulate_command.cpp modes_command.cpp topology_cache.cpp ranks.cpp sweep.cpp
+  SOURCES scenario.cpp compile_model.cpp simulate_command.cpp section_stresses.cpp modes_command.cpp topology_cache.cpp ranks.cpp sweep.cpp
           study.cpp frf_command.cpp road_file.cpp psd_command.cpp cli.cpp
   BELOW output
   PUBLIC_LIBS CLI11::CLI11 ${CMAKE_DL_LIBS})

@@ -16,7 +16,8 @@ add_library(eomc_runtime STATIC
   eomc/frequency_response.cpp
   eomc/road_spectrum.cpp
   eomc/comfort_weighting.cpp
-  eomc/road_synthesis.cpp)
+  eomc/road_synthesis.cpp
+  eomc/section_stress.cpp)
 add_library(eomc::runtime ALIAS eomc_runtime)
 target_include_directories(eomc_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>

@@ -152,6 +152,8 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   simulate->add_option("--step", sim.step, "override the step (s)");
   simulate->add_flag("--skip-check", sim.skip_check, "do not compare the two routes first");
   simulate->add_flag("--compile", sim.compile, "integrate the emitted C++ solver, compiled on the fly and cached by content hash");
+  simulate->add_flag("--stresses", sim.stresses,
+                     "add bending, torsion and von Mises stress columns per beam section end and print each section's peak");
   // Studies (study.hpp): one case over many parameter points, derived once per topology.
   StudyRequest study;
   std::vector<std::string> draws, sim_sweeps, stats;
@@ -278,6 +280,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
       sim.overrides = parse_overrides(sim_sets);
       if (!draws.empty() || !sim_sweeps.empty() || study.samples > 0) {
         if (sim.compile) throw ModelError({"--compile", 0, 0}, "a study evaluates the model program in process; --compile is for single runs", exit_usage);
+        if (sim.stresses) throw ModelError({"--stresses", 0, 0}, "stresses are outputs of single runs, not study statistics", exit_usage);
         for (const auto& d : draws) study.draws.push_back(parse_draw(d));
         for (const auto& s : sim_sweeps) study.sweep.push_back(parse_sweep_axis(s));
         for (const auto& s : stats) study.statistics.push_back(parse_statistic(s));

@@ -48,7 +48,7 @@ Scenario load_scenario_from_string(const std::string& source, const std::string&
   if (!head) throw ModelError({path, 1, 1}, "missing [scenario] table");
   const auto& t = r.table_of(*head, "[scenario]");
   s.loc = r.loc(*head);
-  r.only_keys(t, {"title", "duration", "step", "method", "output_every", "rtol", "atol", "outputs", "plot"}, "[scenario]");
+  r.only_keys(t, {"title", "duration", "step", "method", "output_every", "rtol", "atol", "outputs", "plot", "stresses"}, "[scenario]");
   s.title = r.opt_string(t, "title", "[scenario]");
   if (auto n = t.get("duration")) s.duration = number_of(r, *n, "duration");
   if (auto n = t.get("step")) s.step = number_of(r, *n, "step");
@@ -83,6 +83,12 @@ Scenario load_scenario_from_string(const std::string& source, const std::string&
   };
   names_of("outputs", s.outputs, true);
   names_of("plot", s.plot, false);
+  if (const toml::node* n = t.get("stresses")) {
+    auto b = n->as_boolean();
+    if (!b) r.fail(r.loc(*n), "stresses must be true or false");
+    s.stresses = b->get();
+    s.stresses_loc = r.loc(*n);
+  }
 
   if (const toml::node* ini = doc.get("initial")) {
     for (auto [k, v] : r.ordered(r.table_of(*ini, "[initial]"))) {

@@ -48,6 +48,8 @@ struct Scenario {
   double rtol = 1e-9, atol = 1e-12;
   std::vector<std::string> outputs;  // coordinates and interaction forces to write
   std::vector<std::string> plot;     // coordinates to plot, one panel each
+  bool stresses = false;             // beam section stresses as outputs (section_stresses.hpp)
+  SourceLoc stresses_loc;
   std::map<std::string, std::string> initial;  // "x10" or "x10_dot" -> exact decimal
   std::vector<ScenarioInput> inputs;
   std::vector<ScenarioCase> cases;   // at least one ("nominal" when the file gives none)

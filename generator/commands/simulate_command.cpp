@@ -165,6 +165,14 @@ std::vector<CaseRun> run_scenario(const SimulateRequest& req, const Model& base,
       }
       run.columns.push_back(name);
     }
+    std::optional<StressOutputs> stresses;
+    if (req.stresses || sc.stresses) {
+      const SourceLoc asked_at = sc.stresses ? sc.stresses_loc : SourceLoc{base.file, 0, 0};
+      if (!d.newton.full_system) throw unsupported(asked_at, "stresses of a model with massless coordinates");
+      if (!forces) forces = solve_interactions(*d.symbols, d.newton.interactions, d.symbols->parameter_values());
+      stresses = stress_outputs(d, *forces, asked_at);
+      for (auto& col : stresses->columns()) run.columns.push_back(std::move(col));
+    }
     run.result = rt::simulate(p, o);
     if (req.progress) err << "\n";
     if (run.result.status != rt::StepStatus::ok)
@@ -174,7 +182,12 @@ std::vector<CaseRun> run_scenario(const SimulateRequest& req, const Model& base,
       Eigen::VectorXd w(2 * n + m);
       w << smp.x, smp.u;
       for (const auto& [idx, force] : outs) row.push_back(idx >= 0 ? smp.x[idx] : force.dot(w));
+      if (stresses) stresses->append(w, row);
       run.rows.push_back(std::move(row));
+    }
+    if (stresses) {
+      run.stress_unit = stresses->unit;
+      run.peak_stresses = peak_stresses(*stresses, run.columns, run.rows);
     }
     runs.push_back(std::move(run));
   }
@@ -237,10 +250,19 @@ int simulate_command(const SimulateRequest& req, std::ostream& out, std::ostream
     }
     files.push_back({dir / "plot.svg", rt::render_svg(fig)});
   }
+  const bool stresses = !runs.empty() && !runs.front().peak_stresses.empty();
+  if (stresses) {
+    std::vector<CasePeakStresses> peaks;
+    for (const auto& run : runs) peaks.push_back({run.name, run.peak_stresses});
+    files.push_back({dir / "stresses.json", peak_stresses_json(base.name, runs.front().stress_unit, peaks)});
+  }
   write_files_atomically(files);  // all or nothing, also on SIGINT/SIGTERM
-  for (const auto& run : runs)
+  for (const auto& run : runs) {
     out << fmt::format("case {}: {} steps by {}, {} samples -> {}\n", run.name, run.result.steps, run.method,
                        run.rows.size(), (dir / (run.name + ".csv")).string());
+    for (const auto& p : run.peak_stresses) out << "  " << peak_stress_line(p, run.stress_unit) << "\n";
+  }
+  if (stresses) out << stress_summary_text(runs.front().stress_unit, runs.front().peak_stresses, (dir / "stresses.json").string());
   if (!sc.plot.empty()) out << "plot: " << (dir / "plot.svg").string() << "\n";
   out << (req.compile ? "solver: the emitted C++, compiled on the fly\n" : "solver: the derived matrices in process (add --compile for the emitted C++)\n");
   return exit_ok;

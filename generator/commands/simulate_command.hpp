@@ -9,6 +9,7 @@
 #include <ginac/ginac.h>
 
 #include "commands/scenario.hpp"
+#include "commands/section_stresses.hpp"
 #include "derive/pipeline.hpp"
 #include "eomc/road_synthesis.hpp"
 #include "eomc/simulation.hpp"
@@ -26,6 +27,7 @@ struct SimulateRequest {
   bool compile = false;                              // integrate the emitted code compiled on the fly
   bool skip_check = false;
   bool progress = false;                             // print progress to `err`
+  bool stresses = false;                             // add the beam section stresses (also [scenario] stresses)
 };
 
 // One case's run, for tests and the command.
@@ -34,6 +36,9 @@ struct CaseRun {
   rt::SimulationResult result;
   std::vector<std::string> columns;        // output names
   std::vector<std::vector<double>> rows;   // t then the outputs, per sample
+  // With stresses: each section's peak von Mises over the rows, and the stresses' unit.
+  std::vector<PeakStress> peak_stresses;
+  StressUnit stress_unit;
 };
 
 // Runs every case of the scenario. Throws ModelError for bad input or a failed run (the

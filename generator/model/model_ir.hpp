@@ -108,6 +108,17 @@ struct Spring {
   std::optional<ExprText> deflection;  // explicit elongation before the input (else from points)
 };
 
+// The cross-section of a beam section, for its stresses only (the stiffness stays EI and JG):
+// a tube by outer diameter and wall, or I, J and the outer fibre distance c (and the area, for
+// the axial stress). Expressions of parameters, in the model's units.
+struct BeamSection {
+  bool tube = false;
+  std::optional<ExprText> outer_diameter, wall;  // tube
+  std::optional<ExprText> I, J, c, area;         // general (area optional)
+  std::optional<std::string> assumed;            // why the data are assumed, when they are
+  SourceLoc loc;
+};
+
 // Massless cantilever section clamped to `root`'s body, carrying `tip`'s body at its free end.
 // Bending in the two planes that contain the axis (Appendix B energy), torsion about the axis,
 // axially rigid.
@@ -118,6 +129,7 @@ struct Beam {
   std::optional<ExprText> JG;
   std::optional<Vec3Text> tip_displacement;  // tip relative to the root's rigid extension
   std::optional<Vec3Text> tip_rotation;      // tip rotation relative to the root
+  std::optional<BeamSection> section;        // cross-section for stresses (never in the matrices)
 };
 
 // Torsion section (JG/L) or torsional spring (stiffness) on a relative rotation: the rotation of

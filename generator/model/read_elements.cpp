@@ -79,8 +79,41 @@ Spring ModelBuilder::read_spring(const toml::table& t, const std::string& where,
   return s;
 }
 
+namespace {
+
+// `section = { shape = "tube", outer_diameter, wall }` or `{ I, J, c, area }`, with `assumed`:
+// the keys only; the values are checked where they are evaluated (beam_sections.hpp).
+BeamSection read_beam_section(const Reader& r, const toml::node& n, const std::string& where) {
+  const std::string what = where + " section";
+  const toml::table& t = r.table_of(n, what);
+  BeamSection s;
+  s.loc = r.loc(n);
+  if (const toml::node* shape = t.get("shape")) {
+    std::string name = r.string_of(*shape, what + " shape");
+    if (name != "tube") r.fail(r.loc(*shape), fmt::format("{}: unknown shape '{}' (tube; or give I, J and c)", what, name));
+    s.tube = true;
+    r.only_keys(t, {"shape", "outer_diameter", "wall", "assumed"}, what + " (a tube)");
+    s.outer_diameter = r.expr_of(r.need(t, "outer_diameter", what, s.loc), what + " outer_diameter");
+    s.wall = r.expr_of(r.need(t, "wall", what, s.loc), what + " wall");
+  } else {
+    r.only_keys(t, {"I", "J", "c", "area", "assumed"}, what + " (give shape = \"tube\" for a tube)");
+    s.I = r.expr_of(r.need(t, "I", what, s.loc), what + " I");
+    s.J = r.expr_of(r.need(t, "J", what, s.loc), what + " J");
+    s.c = r.expr_of(r.need(t, "c", what, s.loc), what + " c");
+    s.area = r.opt_expr(t, "area", what);
+  }
+  if (const toml::node* a = t.get("assumed")) {
+    s.assumed = r.string_of(*a, what + " 'assumed' (where the section data come from)");
+    if (s.assumed->find_first_not_of(" \t") == std::string::npos) r.fail(r.loc(*a), what + ": 'assumed' must state the reason");
+  }
+  return s;
+}
+
+}  // namespace
+
 Beam ModelBuilder::read_beam(const toml::table& t, const std::string& where, const SourceLoc& at) {
-  r_.only_keys(t, {"name", "kind", "when", "negative", "root", "tip", "axis", "length", "EI", "JG", "tip_displacement", "tip_rotation"}, where);
+  r_.only_keys(t, {"name", "kind", "when", "negative", "root", "tip", "axis", "length", "EI", "JG", "tip_displacement", "tip_rotation",
+                   "section"}, where);
   Beam b;
   b.root = r_.point_ref_of(r_.need(t, "root", where, at), where + " root");
   b.tip = r_.point_ref_of(r_.need(t, "tip", where, at), where + " tip");
@@ -95,6 +128,7 @@ Beam ModelBuilder::read_beam(const toml::table& t, const std::string& where, con
   b.JG = r_.opt_expr(t, "JG", where);
   if (const toml::node* d = t.get("tip_displacement")) b.tip_displacement = r_.vec3_of(*d, where + " tip_displacement");
   if (const toml::node* d = t.get("tip_rotation")) b.tip_rotation = r_.vec3_of(*d, where + " tip_rotation");
+  if (const toml::node* sec = t.get("section")) b.section = read_beam_section(r_, *sec, where);
   return b;
 }
 

@@ -15,7 +15,9 @@
 #include "derive/pipeline.hpp"
 #include "derive/solve.hpp"
 #include "eomc/section_stress.hpp"
+#include "model/beam_sections.hpp"
 #include "model/load_model.hpp"
+#include "model/symbols.hpp"
 #include "test_helpers.hpp"
 
 namespace {
@@ -168,6 +170,148 @@ TEST(SectionStress, CantileverStaticsAgainstHandStatics) {
   EXPECT_NEAR(t.tau, tau, tol * tau);
   EXPECT_NEAR(r.von_mises, std::sqrt(sigma_b * sigma_b + 3 * tau * tau), tol * sigma_b);
   EXPECT_NEAR(t.von_mises, std::sqrt(3) * tau, tol * sigma_b);
+}
+
+// Axial force and its sign: mass B rides on a section from mass A along +Y and follows A along
+// the axis; A is held by springs. A pull F on B along +Y is tension N = F at both ends, a load P
+// along Z bends the root by P L. With an area: sigma_axial = F / area, von Mises = sigma_b + F/area
+// at the root (no torque), F/area at the tip.
+TEST(SectionStress, AxialForceTensionPositive) {
+  const std::string text = R"([model]
+name = "axial_section"
+units = "N, m, s"
+
+[parameters]
+mA = 20.0
+JA = 1.5
+mB = 4.0
+JB = 0.2
+EI = 5.0e4
+JG = 4.0e4
+L = 0.8
+ky = 3.0e5
+kA = 2.0e5
+kT = 3.0e4
+
+[inputs]
+F = { kind = "load" }
+P = { kind = "load" }
+
+[coordinates]
+yA = "A and B along Y"
+zA = "mass A along Z"
+thA = "mass A about X"
+zB = "mass B along Z"
+thB = "mass B about X"
+
+[[bodies]]
+name = "A"
+mass = "mA"
+inertia = ["JA", 0, 0]
+translation = [0, "yA", "zA"]
+rotation = ["thA", 0, 0]
+points = { root = [0, 0, 0], ground = [0, 0, 0] }
+
+[[bodies]]
+name = "B"
+mass = "mB"
+inertia = ["JB", 0, 0]
+translation = [0, "yA", "zB"]
+rotation = ["thB", 0, 0]
+points = { tip = [0, 0, 0] }
+
+[[elements]]
+name = "support_y"
+kind = "spring"
+ends = ["ground", "A.ground"]
+direction = "Y"
+stiffness = "ky"
+
+[[elements]]
+name = "support"
+kind = "spring"
+ends = ["ground", "A.ground"]
+direction = "Z"
+stiffness = "kA"
+
+[[elements]]
+name = "support_torsion"
+kind = "torsion"
+bodies = ["ground", "A"]
+axis = "X"
+stiffness = "kT"
+
+[[elements]]
+name = "section"
+kind = "beam"
+root = "A.root"
+tip = "B.tip"
+axis = "+Y"
+length = "L"
+EI = "EI"
+JG = "JG"
+section = { shape = "tube", outer_diameter = 0.05, wall = 0.005 }
+
+[[loads]]
+name = "pull"
+point = "B.tip"
+force = [0, "F", "P"]
+)";
+  eomc::Derivation d = eomc::derive_model_file(write_file(scratch_dir("stress-axial") / "axial.toml", text));
+  const Eigen::Index n = static_cast<Eigen::Index>(d.solved.n());
+  Eigen::MatrixXd Ge = eomc::to_eigen(d.solved.G);
+  const Eigen::Index m = Ge.cols() - 2 * n;
+  ASSERT_EQ(m, 2);
+  const double F = 900, P = -250, L = 0.8;
+  Eigen::VectorXd u(m);
+  u << (d.symbols->load_names()[0] == "F" ? F : P), (d.symbols->load_names()[0] == "F" ? P : F);
+  Eigen::VectorXd q = Ge.leftCols(n).fullPivLu().solve(-Ge.rightCols(m) * u);
+  Eigen::VectorXd w(2 * n + m);
+  w << q, Eigen::VectorXd::Zero(n), u;
+  eomc::SolvedInteractions f = eomc::solve_interactions(*d.symbols, d.newton.interactions, d.symbols->parameter_values());
+  eomc::StressOutputs s = eomc::stress_outputs(d, f, {"test", 0, 0});
+  ASSERT_EQ(s.ends.size(), 2u);
+  EXPECT_EQ(s.unit.name, "N/m^2");
+  EXPECT_EQ(s.unit.also, "MPa");
+  const eomc::rt::SectionProperties tube = eomc::rt::tube_section(0.05, 0.005);
+  eomc::rt::SectionStress r = s.ends[0].at(w), t = s.ends[1].at(w);
+  const double tol = 1e-9, sigma_b = std::fabs(P) * L * tube.c / tube.I, sigma_a = F / tube.area;
+  EXPECT_NEAR(r.axial_force, F, tol * F);
+  EXPECT_NEAR(t.axial_force, F, tol * F);
+  EXPECT_NEAR(r.bending_moment, std::fabs(P) * L, tol * std::fabs(P) * L);
+  EXPECT_NEAR(t.bending_moment, 0, tol * std::fabs(P) * L);
+  EXPECT_NEAR(r.sigma_axial, sigma_a, tol * sigma_a);
+  EXPECT_NEAR(r.von_mises, sigma_b + sigma_a, tol * sigma_b);
+  EXPECT_NEAR(t.von_mises, sigma_a, tol * sigma_b);
+  std::vector<std::string> cols = s.columns();
+  EXPECT_NE(std::find(cols.begin(), cols.end(), "section.root.sigma_axial"), cols.end());
+}
+
+// The tractor's assumed axle tube has the model's bending stiffness: E_axle I = EI, for the Table V
+// axles and the stiff ones (EI x 10, whose tube is 10^(1/4) times wider, as I ~ D^4 at a fixed
+// wall ratio).
+TEST(SectionStress, TractorAxleTubeMatchesEI) {
+  std::vector<double> diameters;
+  for (const char* EI : {"1330000", "13300000"}) {
+    eomc::Derivation d = eomc::derive_model(eomc::load_model(source_path("models/tractor.toml")), {{"EI", GiNaC::numeric(EI)}});
+    const GiNaC::exmap values = d.symbols->parameter_values();
+    const double E = eomc::to_double(values.at(d.symbols->named("E_axle")));
+    const double ei = std::stod(EI);
+    int sections = 0;
+    for (const auto& e : d.model->elements) {
+      const auto* b = std::get_if<eomc::Beam>(&e.kind);
+      if (!b) continue;
+      ASSERT_TRUE(b->section.has_value()) << e.name;
+      EXPECT_TRUE(b->section->assumed.has_value()) << e.name << ": the thesis gives no section; it must say so";
+      eomc::rt::SectionProperties p = eomc::evaluate_beam_section(*d.symbols, values, e, *b->section);
+      EXPECT_NEAR(E * p.I, ei, 1e-12 * ei) << e.name;
+      EXPECT_NEAR(p.J, 2 * p.I, 1e-15 * p.J);
+      if (sections++ == 0) diameters.push_back(2 * p.c);
+    }
+    EXPECT_EQ(sections, 4);
+  }
+  ASSERT_EQ(diameters.size(), 2u);
+  EXPECT_NEAR(diameters[1] / diameters[0], std::pow(10.0, 0.25), 1e-12);
 }
 
 // The section enters no matrix: the model with and without it derives the same M, C, K, G.

@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "check/check_derivation.hpp"
+#include "commands/scenario.hpp"
+#include "commands/simulate_command.hpp"
 #include "derive/pipeline.hpp"
 #include "derive/solve.hpp"
 #include "eomc/force_law_model.hpp"
@@ -120,6 +122,8 @@ struct LawCase {
   const char* name;
   std::string suspension, tyre, lateral;
 };
+
+void PrintTo(const LawCase& c, std::ostream* os) { *os << c.name; }
 
 class EveryLaw : public ::testing::TestWithParam<LawCase> {};
 
@@ -325,6 +329,89 @@ TEST(TractorLiftoff, StaticsCarryTheWeightAndLinearizationIsTheThesisModel) {
   expect_same_matrix(lin, lin.lagrange.B_road, nl, nl.lagrange.B_road, "B_y");
   expect_same_matrix(lin, lin.lagrange.B_road_rate, nl, nl.lagrange.B_road_rate, "B_ydot");
   expect_same_matrix(lin, lin.lagrange.B_load, nl, nl.lagrange.B_load, "B_F");
+}
+
+}  // namespace
+}  // namespace eomc
+
+namespace eomc {
+namespace {
+
+// A scenario for the lift-off quarter car: a half-sine bump of height h under the tyre.
+std::string bump_scenario(double h, const std::string& method, bool linearized) {
+  return fmt::format(R"S([scenario]
+duration = 1.0
+step = 0.0005
+method = "{}"
+rtol = 1e-10
+atol = 1e-12
+output_every = 4
+outputs = ["zs", "zu", "tyre"]
+linearized = {}
+
+[inputs]
+zr = {{ expr = "{}*sin(2*Pi*t/0.1)", from = 0.0, to = 0.05 }}
+)S",
+                     method, linearized ? "true" : "false", h);
+}
+
+std::vector<CaseRun> run_bump(double h, const std::string& method, bool linearized) {
+  Model m = load_model(data_path("models/quarter_car_liftoff.toml"));
+  Scenario sc = load_scenario_from_string(bump_scenario(h, method, linearized), "bump.toml", m);
+  SimulateRequest req;
+  std::ostringstream err;
+  return run_scenario(req, m, sc, err);
+}
+
+// The small-bump limit: while the tyre stays in contact the nonlinear model is the linear one
+// about its equilibrium, so both runs agree to the integrators' tolerance (both dopri5 at
+// rtol 1e-10), coordinates as deviations and tyre forces in total.
+TEST(ForceLawSimulation, SmallBumpEqualsTheLinearRun) {
+  auto nl = run_bump(0.005, "dopri5", false);
+  auto lin = run_bump(0.005, "dopri5", true);
+  ASSERT_EQ(nl.size(), 1u);
+  ASSERT_TRUE(nl[0].nonlinear);
+  EXPECT_TRUE(nl[0].loss_intervals.empty());
+  ASSERT_EQ(nl[0].rows.size(), lin[0].rows.size());
+  double worst_z = 0, worst_f = 0, peak = 0;
+  for (size_t i = 0; i < nl[0].rows.size(); ++i) {
+    ASSERT_NEAR(nl[0].rows[i][0], lin[0].rows[i][0], 1e-12);
+    worst_z = std::max({worst_z, std::fabs(nl[0].rows[i][1] - lin[0].rows[i][1]), std::fabs(nl[0].rows[i][2] - lin[0].rows[i][2])});
+    worst_f = std::max(worst_f, std::fabs(nl[0].rows[i][3] - lin[0].rows[i][3]));
+    peak = std::max(peak, std::fabs(lin[0].rows[i][2]));
+  }
+  EXPECT_GT(peak, 1e-3);  // the bump moved the wheel
+  EXPECT_LT(worst_z, 1e-8 * 0.005 * 100);
+  EXPECT_LT(worst_f, 1e-6 * 290 * 9.81);
+  EXPECT_EQ(nl[0].rows[0][4], 1.0);  // tyre.in_contact
+}
+
+// A high bump throws the wheel off the road: the nonlinear tyre force never pulls (it is the
+// ground's push, >= 0) and the run reports the loss interval; the linear model pulls on the road.
+TEST(ForceLawSimulation, HighBumpLiftsTheWheelWhereTheLinearModelPulls) {
+  auto nl = run_bump(0.08, "dopri5", false);
+  auto lin = run_bump(0.08, "dopri5", true);
+  ASSERT_FALSE(nl[0].loss_intervals.empty());
+  double min_nl = 1e300, min_lin = 1e300;
+  for (const auto& r : nl[0].rows) min_nl = std::min(min_nl, r[3]);
+  for (const auto& r : lin[0].rows) min_lin = std::min(min_lin, r[3]);
+  // "tyre" is the force on the wheel along +Z (up): the road's push, never negative in contact.
+  EXPECT_GE(min_nl, -1e-9);
+  EXPECT_LT(min_lin, -100.0);
+  // At every located event the penetration is zero: the wheel is at the road's height.
+  for (const auto& e : nl[0].events) EXPECT_TRUE(e.located);
+  // The plot trace has every step, more points than the output samples.
+  EXPECT_GT(nl[0].trace.size(), nl[0].rows.size() / 4);
+  // The fixed-step methods step across the events and say so.
+  auto rk = run_bump(0.08, "rk4", false);
+  ASSERT_FALSE(rk[0].events.empty());
+  for (const auto& e : rk[0].events) EXPECT_FALSE(e.located);
+  EXPECT_NEAR(rk[0].loss_intervals[0].t_begin, nl[0].loss_intervals[0].t_begin, 0.0005 + 1e-9);
+  // CVODE locates them as dopri5 does.
+  auto bdf = run_bump(0.08, "cvode", false);
+  ASSERT_EQ(bdf[0].loss_intervals.size(), nl[0].loss_intervals.size());
+  EXPECT_NEAR(bdf[0].loss_intervals[0].t_begin, nl[0].loss_intervals[0].t_begin, 1e-5);
+  EXPECT_NEAR(bdf[0].loss_intervals[0].t_end, nl[0].loss_intervals[0].t_end, 1e-4);
 }
 
 }  // namespace

@@ -118,7 +118,7 @@ std::vector<CaseRun> run_scenario(const SimulateRequest& req, const Model& base,
                                              "linearized = true)", c.name));
       std::shared_ptr<const rt::RoadSynthesis> road;
       if (sc.road) road = std::make_shared<rt::RoadSynthesis>(synthesize_scenario_road(sc, d));
-      throw unsupported(c.loc, "simulate of a model with force laws (next commit)");  // TEMP-NL
+      runs.push_back(run_nonlinear_case(req, sc, c, d, road));
       continue;
     }
     const SolvedSystem& s = d.solved;
@@ -180,15 +180,37 @@ std::vector<CaseRun> run_scenario(const SimulateRequest& req, const Model& base,
     // A model under gravity reports its forces in total, as its nonlinear runs do: the static
     // forces (eomc statics) plus the dynamic ones about the equilibrium.
     std::vector<double> static_force(outs.size(), 0.0);
+    std::vector<std::string> total_names;  // a model under gravity: its interactions in total
+    Eigen::VectorXd z_static;
     if (d.nonlinear) {
       auto program = std::make_shared<const rt::NonlinearProgram>(compile_nonlinear_program(d));
       rt::ForceLawModel model(program);
       Eigen::VectorXd xs = static_state_of(d, model);
-      std::vector<double> u(static_cast<size_t>(model.n_inputs()), 0.0), z(static_cast<size_t>(model.n_outputs()));
+      std::vector<double> u(static_cast<size_t>(model.n_inputs()), 0.0);
+      z_static.resize(model.linear_part().n_outputs());
+      std::vector<double> z(static_cast<size_t>(model.n_outputs()));
       model.outputs(0, xs.data(), u.data(), z.data());
+      for (int j = 0; j < model.linear_part().n_outputs(); ++j) {
+        z_static(j) = z[static_cast<size_t>(j)];
+        total_names.push_back(model.output_name(j));
+      }
       for (size_t k = 0; k < outs.size(); ++k)
         for (int j = 0; outs[k].first < 0 && j < model.n_outputs(); ++j)
           if (run.columns[k] == model.output_name(j)) static_force[k] = z[static_cast<size_t>(j)];
+    }
+    std::optional<StressOutputs> stresses;
+    Eigen::MatrixXd Z_total;  // rows of the interactions over w, for stresses in total
+    if (req.stresses || sc.stresses) {
+      const SourceLoc asked_at = sc.stresses ? sc.stresses_loc : SourceLoc{base.file, 0, 0};
+      if (!d.newton.full_system) throw unsupported(asked_at, "stresses of a model with massless coordinates");
+      if (!forces) forces = solve_interactions(*d.symbols, d.newton.interactions, d.symbols->parameter_values());
+      if (d.nonlinear) {
+        stresses = stress_outputs(d, interactions_as_values(total_names), asked_at);
+        Z_total = to_eigen(forces->Z).topRows(static_cast<Eigen::Index>(total_names.size()));
+      } else {
+        stresses = stress_outputs(d, *forces, asked_at);
+      }
+      for (auto& col : stresses->columns()) run.columns.push_back(std::move(col));
     }
     run.result = rt::simulate(p, o);
     if (req.progress) err << "\n";
@@ -200,7 +222,12 @@ std::vector<CaseRun> run_scenario(const SimulateRequest& req, const Model& base,
       w << smp.x, smp.u;
       for (size_t k = 0; k < outs.size(); ++k)
         row.push_back(outs[k].first >= 0 ? smp.x[outs[k].first] : static_force[k] + outs[k].second.dot(w));
+      if (stresses) stresses->append(d.nonlinear ? Eigen::VectorXd(z_static + Z_total * w) : w, row);
       run.rows.push_back(std::move(row));
+    }
+    if (stresses) {
+      run.stress_unit = stresses->unit;
+      run.peak_stresses = peak_stresses(*stresses, run.columns, run.rows);
     }
     runs.push_back(std::move(run));
   }
@@ -282,10 +309,17 @@ int simulate_command(const SimulateRequest& req, std::ostream& out, std::ostream
     }
     files.push_back({dir / "plot.svg", rt::render_svg(fig)});
   }
+  const bool stresses = !runs.empty() && !runs.front().peak_stresses.empty();
+  if (stresses) {
+    std::vector<CasePeakStresses> peaks;
+    for (const auto& run : runs) peaks.push_back({run.name, run.peak_stresses});
+    files.push_back({dir / "stresses.json", peak_stresses_json(base.name, runs.front().stress_unit, peaks)});
+  }
   write_files_atomically(files);  // all or nothing, also on SIGINT/SIGTERM
   for (const auto& run : runs) {
     out << fmt::format("case {}: {} steps by {}, {} samples -> {}\n", run.name, run.result.steps, run.method,
                        run.rows.size(), (dir / (run.name + ".csv")).string());
+    for (const auto& p : run.peak_stresses) out << "  " << peak_stress_line(p, run.stress_unit) << "\n";
     if (!run.nonlinear) continue;
     bool lifted = false;
     for (const auto& l : run.loss_intervals) {
@@ -300,6 +334,7 @@ int simulate_command(const SimulateRequest& req, std::ostream& out, std::ostream
       out << fmt::format("  {} events stepped across by the fixed-step method (times are the crossing steps' ends; dopri5 or cvode "
                          "locate them)\n", unlocated);
   }
+  if (stresses) out << stress_summary_text(runs.front().stress_unit, runs.front().peak_stresses, (dir / "stresses.json").string());
   if (!sc.plot.empty()) out << "plot: " << (dir / "plot.svg").string() << "\n";
   out << (req.compile ? "solver: the emitted C++, compiled on the fly\n" : "solver: the derived matrices in process (add --compile for the emitted C++)\n");
   return exit_ok;

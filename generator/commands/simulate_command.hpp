@@ -9,6 +9,7 @@
 #include <ginac/ginac.h>
 
 #include "commands/scenario.hpp"
+#include "commands/section_stresses.hpp"
 #include "derive/pipeline.hpp"
 #include "eomc/road_synthesis.hpp"
 #include "eomc/nonlinear_model.hpp"
@@ -27,6 +28,7 @@ struct SimulateRequest {
   bool compile = false;                              // integrate the emitted code compiled on the fly
   bool skip_check = false;
   bool progress = false;                             // print progress to `err`
+  bool stresses = false;                             // add the beam section stresses (also [scenario] stresses)
 };
 
 // One case's run, for tests and the command.
@@ -44,6 +46,9 @@ struct CaseRun {
   std::vector<std::string> event_names;
   std::vector<rt::ContactEvent> events;
   std::vector<rt::LossInterval> loss_intervals;
+  // With stresses: each section's peak von Mises over the rows, and the stresses' unit.
+  std::vector<PeakStress> peak_stresses;
+  StressUnit stress_unit;
 };
 
 // Runs every case of the scenario. Throws ModelError for bad input or a failed run (the

@@ -148,7 +148,7 @@ class System final : public eomc::rt::GeneratedModel {
 
  private:
   Params params_;
-  std::array<double, 603> g_{};  // structural nonzeros of G (q'' = G [x; u])
+  std::array<double, 666> g_{};  // structural nonzeros of G (q'' = G [x; u]) in rhs()'s lane order
   std::array<double, 1611> z_{};  // structural nonzeros of the output matrix
   Eigen::MatrixXd A_, B_;
 };

@@ -2,12 +2,15 @@
 // internal order), shared subexpressions, structural sparsity from exact solutions.
 #include "output/emit_cpp.hpp"
 
+#include <algorithm>
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <regex>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -126,6 +129,73 @@ EmitPlan plan_emission(const Derivation& d, const std::string& banner_path, cons
   return plan;
 }
 
+// rhs()'s layout of G's structural nonzeros: rows in pairs, each pair one two-lane vector (SSE2,
+// NEON) of its terms, term t of both rows side by side in g_; pairs of up to four at a time
+// interleaved, so four independent sums are in flight. Rows are sorted by length and pattern, so
+// rows with the same columns share a pair (one broadcast per column). A lane holds its row's
+// state terms, then its input terms, each in column order (the scalar code's order); the shorter
+// lane of each part is padded with zero coefficients on a column its row uses (so a non-finite
+// value stays non-finite), marked {-1, -1} in kG. The input terms of four pairs are skipped when
+// every input they read is zero (most inputs of a scenario are): adding exact zeros changes no bit.
+struct RhsLayout {
+  struct Pair {
+    long a = -1, b = -1;                 // rows (b = -1: lane 1 unused)
+    size_t first = 0, x_terms = 0, u_terms = 0;  // first slot in g_, state and input terms per lane
+  };
+  std::vector<Pair> pairs;
+  std::vector<std::vector<size_t>> x_columns, u_columns;  // per row, its nonzero state and input columns
+  std::vector<std::array<long, 2>> slots;               // (row, column) per slot of g_; {-1, -1}: padding
+  static constexpr size_t kInterleave = 4;
+};
+
+RhsLayout rhs_layout(const EmitPlan& plan) {
+  RhsLayout l;
+  l.x_columns.resize(plan.n);
+  l.u_columns.resize(plan.n);
+  std::vector<size_t> rows;
+  for (size_t i = 0; i < plan.n; ++i) {
+    for (size_t j = 0; j < plan.n2 + plan.nu; ++j)
+      if (plan.g_pattern[i][j]) (j < plan.n2 ? l.x_columns : l.u_columns)[i].push_back(j);
+    if (!l.x_columns[i].empty() || !l.u_columns[i].empty()) rows.push_back(i);
+  }
+  auto length = [&](size_t r) { return l.x_columns[r].size() + l.u_columns[r].size(); };
+  std::stable_sort(rows.begin(), rows.end(), [&](size_t a, size_t b) {
+    if (length(a) != length(b)) return length(a) > length(b);
+    return std::tie(l.x_columns[a], l.u_columns[a]) < std::tie(l.x_columns[b], l.u_columns[b]);
+  });
+  for (size_t k = 0; k < rows.size(); k += 2) {
+    RhsLayout::Pair p;
+    p.a = static_cast<long>(rows[k]);
+    if (k + 1 < rows.size()) p.b = static_cast<long>(rows[k + 1]);
+    p.first = l.slots.size();
+    for (long r : {p.a, p.b})
+      if (r >= 0) {
+        p.x_terms = std::max(p.x_terms, l.x_columns[static_cast<size_t>(r)].size());
+        p.u_terms = std::max(p.u_terms, l.u_columns[static_cast<size_t>(r)].size());
+      }
+    auto fill = [&](const std::vector<std::vector<size_t>>& part, size_t terms) {
+      for (size_t t = 0; t < terms; ++t)
+        for (long r : {p.a, p.b}) {
+          const bool real = r >= 0 && t < part[static_cast<size_t>(r)].size();
+          l.slots.push_back(real ? std::array<long, 2>{r, static_cast<long>(part[static_cast<size_t>(r)][t])} : std::array<long, 2>{-1, -1});
+        }
+    };
+    fill(l.x_columns, p.x_terms);
+    fill(l.u_columns, p.u_terms);
+    l.pairs.push_back(p);
+  }
+  return l;
+}
+
+// kG: the (row, column) of G behind each slot of g_, in rhs()'s lane order.
+std::string emit_g_positions(const RhsLayout& l) {
+  std::string out = fmt::format("// (row, column) of G's structural nonzeros (g_) in rhs()'s lane order; {{-1, -1}}: padding.\nconstexpr int kG[{}][2] = {{",
+                                std::max<size_t>(l.slots.size(), 1));
+  for (size_t i = 0; i < l.slots.size(); ++i) out += fmt::format("{}{{{}, {}}},", i % 12 == 0 ? "\n  " : " ", l.slots[i][0], l.slots[i][1]);
+  if (l.slots.empty()) out += "\n  {-1, -1},";
+  return out + "\n};\n\n";
+}
+
 // The header: Params with the model's defaults, the System class and the names it reports.
 std::string emit_header(const EmitPlan& plan, const Derivation& d) {
   const Model& m = *d.model;
@@ -166,10 +236,9 @@ std::string emit_header(const EmitPlan& plan, const Derivation& d) {
   h += "  void outputs(const double* x, const double* u, double* out) const override;\n";
   h += "  const Eigen::MatrixXd& A() const override { return A_; }\n  const Eigen::MatrixXd& B() const override { return B_; }\n";
   h += "  bool set_parameter(std::string_view name, double value) override;\n\n private:\n  Params params_;\n";
-  size_t n_g = 0, n_z = 0;
-  for (const auto& row : plan.g_pattern) n_g += static_cast<size_t>(std::count(row.begin(), row.end(), true));
+  size_t n_g = rhs_layout(plan).slots.size(), n_z = 0;
   for (size_t i = 0; i < plan.n_out; ++i) n_z += static_cast<size_t>(std::count(plan.z_pattern[i].begin(), plan.z_pattern[i].end(), true));
-  h += fmt::format("  std::array<double, {}> g_{{}};  // structural nonzeros of G (q'' = G [x; u])\n", std::max<size_t>(n_g, 1));
+  h += fmt::format("  std::array<double, {}> g_{{}};  // structural nonzeros of G (q'' = G [x; u]) in rhs()'s lane order\n", std::max<size_t>(n_g, 1));
   h += fmt::format("  std::array<double, {}> z_{{}};  // structural nonzeros of the output matrix\n", std::max<size_t>(n_z, 1));
   h += "  Eigen::MatrixXd A_, B_;\n};\n\n}  // namespace eomc::generated::" + plan.ns + "\n\n";
   h += fmt::format("// For loading a compiled model at run time (dlopen).\nextern \"C\" eomc::rt::GeneratedModel* eomc_create_{}();\n", plan.ns);
@@ -283,7 +352,7 @@ std::string emit_tables(const EmitPlan& plan, const SetupTables& tables) {
     if (cells.empty()) out += "\n  {-1, -1},";
     return out + "\n};\n\n";
   };
-  c += positions("kG", plan.g_pattern, plan.n, "G's structural nonzeros (g_)");
+  c += emit_g_positions(rhs_layout(plan));
   c += positions("kZ", plan.z_pattern, plan.n_out, "the output matrix's structural nonzeros (z_)");
   return c + "}  // namespace\n\n";
 }
@@ -316,7 +385,7 @@ std::string emit_update(const EmitPlan& plan, const Derivation& d) {
   c += fmt::format("  const eomc::rt::StateSpace s = eomc::rt::state_space(mats[0], mats[1], mats[2], mats[3], mats[4], mats[5], {{{}}}, {{{}}});\n",
                    fmt::join(plan.dynamic, ", "), fmt::join(plan.condensed, ", "));
   c += "  A_ = s.A;\n  B_ = s.B;\n";
-  c += "  for (size_t k = 0; k < g_.size() && kG[k][0] >= 0; ++k) g_[k] = s.G(kG[k][0], kG[k][1]);\n";
+  c += "  for (size_t k = 0; k < g_.size(); ++k)\n    if (kG[k][0] >= 0) g_[k] = s.G(kG[k][0], kG[k][1]);  // padding stays zero\n";
   if (d.newton.full_system) {
     c += "  // Interaction forces: E z = H w (thesis eqs 97-98), solved once.\n";
     c += "  const Eigen::MatrixXd Z = eomc::rt::solve_interaction_system(mats[6], mats[7]);\n";
@@ -325,17 +394,59 @@ std::string emit_update(const EmitPlan& plan, const Derivation& d) {
   return c + "}\n\n";
 }
 
-// rhs(): x' = [q'; G w], unrolled over the structural nonzeros.
+// rhs(): x' = [q'; G w], unrolled over the structural nonzeros, two rows per vector (RhsLayout).
 std::string emit_rhs(const EmitPlan& plan) {
+  const RhsLayout l = rhs_layout(plan);
   std::string c;
+  c += "namespace {\n// Two doubles, one per row of a pair (GCC and Clang vector extension: SSE2, NEON).\n"
+       "using Lanes = double __attribute__((vector_size(16)));\n}  // namespace\n\n";
   c += "int System::rhs(double, const double* x, const double* u, double* dx) const {\n  (void)u;\n";
-  for (size_t i = 0; i < plan.n; ++i) c += fmt::format("  dx[{}] = x[{}];\n", i, plan.n + i);
-  size_t k = 0;
-  for (size_t i = 0; i < plan.n; ++i) {
-    std::string terms;
-    for (size_t j = 0; j < plan.n2 + plan.nu; ++j)
-      if (plan.g_pattern[i][j]) terms += fmt::format("{}g_[{}]*{}", terms.empty() ? "" : " + ", k++, state_or_input(j, plan.n2));
-    c += fmt::format("  dx[{}] = {};\n", plan.n + i, terms.empty() ? "0.0" : terms);
+  if (plan.n > 0) c += fmt::format("  __builtin_memcpy(dx, x + {}, {} * sizeof(double));  // dq/dt = q'\n", plan.n, plan.n);
+  for (size_t i = 0; i < plan.n; ++i)
+    if (l.x_columns[i].empty() && l.u_columns[i].empty()) c += fmt::format("  dx[{}] = 0.0;\n", plan.n + i);
+  for (size_t first = 0; first < l.pairs.size(); first += RhsLayout::kInterleave) {
+    const size_t end = std::min(first + RhsLayout::kInterleave, l.pairs.size());
+    // The state (or input) terms of the pairs, interleaved, added to the accumulators a<q>.
+    auto terms = [&](bool inputs, const std::string& indent) {
+      std::string out;
+      size_t longest = 0;
+      for (size_t q = first; q < end; ++q) longest = std::max(longest, inputs ? l.pairs[q].u_terms : l.pairs[q].x_terms);
+      for (size_t t = 0; t < longest; ++t)
+        for (size_t q = first; q < end; ++q) {
+          const RhsLayout::Pair& p = l.pairs[q];
+          if (t >= (inputs ? p.u_terms : p.x_terms)) continue;
+          auto lane = [&](long r) {
+            const size_t row = static_cast<size_t>(r >= 0 ? r : p.a);
+            const std::vector<size_t>& own = (inputs ? l.u_columns : l.x_columns)[row];
+            const std::vector<size_t>& other = (inputs ? l.x_columns : l.u_columns)[row];
+            const size_t col = !own.empty() ? own[std::min(t, own.size() - 1)] : other.back();
+            return state_or_input(col, plan.n2);
+          };
+          const size_t k = p.first + 2 * ((inputs ? p.x_terms : 0) + t);
+          const std::string acc = fmt::format("a{}", q - first);
+          const std::string term = fmt::format("Lanes{{g_[{}], g_[{}]}} * Lanes{{{}, {}}}", k, k + 1, lane(p.a), lane(p.b));
+          out += fmt::format("{}{} += {};\n", indent, acc, term);
+        }
+      return out;
+    };
+    c += "  {\n";
+    for (size_t q = first; q < end; ++q) c += fmt::format("    Lanes a{} = {{0.0, 0.0}};\n", q - first);
+    c += terms(false, "    ");
+    std::set<size_t> read;
+    for (size_t q = first; q < end; ++q)
+      for (long r : {l.pairs[q].a, l.pairs[q].b})
+        if (r >= 0) read.insert(l.u_columns[static_cast<size_t>(r)].begin(), l.u_columns[static_cast<size_t>(r)].end());
+    if (!read.empty()) {
+      std::string guard;
+      for (size_t j : read) guard += fmt::format("{}u[{}] != 0", guard.empty() ? "" : " || ", j - plan.n2);
+      c += "    if (" + guard + ") {\n" + terms(true, "      ") + "    }\n";
+    }
+    for (size_t q = first; q < end; ++q) {
+      const RhsLayout::Pair& p = l.pairs[q];
+      c += fmt::format("    dx[{}] = a{}[0];\n", plan.n + static_cast<size_t>(p.a), q - first);
+      if (p.b >= 0) c += fmt::format("    dx[{}] = a{}[1];\n", plan.n + static_cast<size_t>(p.b), q - first);
+    }
+    c += "  }\n";
   }
   c += "  return 0;\n}\n\n";
   return c;

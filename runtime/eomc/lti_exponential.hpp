@@ -20,26 +20,35 @@ using InputFunction = std::function<void(double t, Eigen::VectorXd& u)>;
 // (local error O(h^{p+2}) for smooth inputs; one order more for even p, whose symmetric nodes
 // cancel the leading term as Simpson's rule does). Steps must not straddle an input breakpoint
 // (a kink of u); the simulation driver splits steps there.
+//
+// Per step the work is one product: x(t+h) = [Phi W] [x; v], v the input at the p+1 nodes
+// (node by node) and W_k = sum_j Gamma_j T(j, k), T the map from node values to the g_j; W is
+// formed once per step size. A step size within 1e-12 (relative) of a cached one reuses it: the
+// grid's steps t_k - t_{k-1} differ in their last bits, and 1e-12 h of time is below rounding
+// of the state.
 class LtiExponential {
  public:
   LtiExponential(Eigen::MatrixXd A, Eigen::MatrixXd B, int input_degree = 7);
-  // One step of size h from t; discretizations are cached per distinct h.
-  StepStatus step(const InputFunction& u, double& t, Eigen::VectorXd& x, double h);
+  // One step of size h from t; discretizations are cached per distinct h. A step of a size met
+  // once (reuse = false: a step split at an input breakpoint) that is not cached applies the
+  // exponential to [x; g] instead (step_once), which costs a small fraction of forming it.
+  StepStatus step(const InputFunction& u, double& t, Eigen::VectorXd& x, double h, bool reuse = true);
   int order() const { return degree_ + 1; }
+  // Matrix exponentials computed so far (one per distinct step size).
+  size_t discretizations() const { return cache_.size(); }
 
  private:
-  struct Discretization {
-    Eigen::MatrixXd Phi;                 // e^{Ah}
-    std::vector<Eigen::MatrixXd> Gamma;  // per monomial degree j
-  };
-  const Discretization& discretization(double h);
+  const Eigen::MatrixXd* cached(double h) const;     // [Phi W] of a step within 1e-12 h, or null
+  const Eigen::MatrixXd& discretization(double h);  // [Phi W], formed if not cached
+  void step_once(double h);                           // w_ = [x; v] -> next_
+  Eigen::MatrixXd augmented(double h) const;          // the block matrix above
 
   Eigen::MatrixXd A_, B_;
   int degree_;
   Eigen::MatrixXd to_monomial_;  // Chebyshev-point values -> coefficients g_j
   Eigen::VectorXd nodes_;
-  std::map<double, Discretization> cache_;
-  Eigen::VectorXd u_;
+  std::map<double, Eigen::MatrixXd> cache_;
+  Eigen::VectorXd u_, w_, next_;  // an input sample, [x; v], the new state
 };
 
 }  // namespace eomc::rt

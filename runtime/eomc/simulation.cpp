@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -50,24 +51,27 @@ std::string instability_message(const SimulationProblem& p, const SimulationOpti
 SimulationResult simulate(const SimulationProblem& p, const SimulationOptions& o) {
   SimulationResult res;
   const Eigen::Index m = p.B.cols();
-  Eigen::VectorXd u(m), x = p.x0;
-  auto inputs = [&](double t, Eigen::VectorXd& out) {
-    out.resize(m);
-    if (p.inputs) p.inputs(t, out);
-    else out.setZero();
+  Eigen::VectorXd x = p.x0;
+  // u is a function of t alone, so its last value is kept: a Runge-Kutta step asks for it at
+  // t + h/2 twice and at t + h, where the next step and the driver's checks ask again.
+  double cached_t = std::numeric_limits<double>::quiet_NaN();
+  Eigen::VectorXd cached_u = Eigen::VectorXd::Zero(m);
+  auto input_at = [&](double t) -> const Eigen::VectorXd& {
+    if (t != cached_t) {  // NaN at first: never equal
+      if (p.inputs) p.inputs(t, cached_u);
+      else cached_u.setZero();
+      cached_t = t;
+    }
+    return cached_u;
   };
   Rhs f = [&](double t, const Eigen::VectorXd& xs, Eigen::VectorXd& dx) {
-    Eigen::VectorXd us(m);
-    inputs(t, us);
+    const Eigen::VectorXd& us = input_at(t);
     if (p.rhs) return p.rhs(t, xs, us, dx);
-    dx = p.A * xs + p.B * us;
+    dx.noalias() = p.A * xs;
+    dx.noalias() += p.B * us;
     return 0;
   };
-  auto record = [&](double t, const Eigen::VectorXd& xs) {
-    Eigen::VectorXd us(m);
-    inputs(t, us);
-    res.samples.push_back({t, xs, us});
-  };
+  auto record = [&](double t, const Eigen::VectorXd& xs) { res.samples.push_back({t, xs, input_at(t)}); };
   const double span = p.t1 - p.t0;
   auto report = [&](double t) {
     if (o.progress) o.progress(std::clamp((t - p.t0) / span, 0.0, 1.0));
@@ -124,8 +128,7 @@ SimulationResult simulate(const SimulationProblem& p, const SimulationOptions& o
   if (active.empty())
     for (int k = 0; k < static_cast<int>(m); ++k) active.push_back(k);
   InputFunction active_inputs = [&](double t, Eigen::VectorXd& ua) {
-    Eigen::VectorXd full(m);
-    inputs(t, full);
+    const Eigen::VectorXd& full = input_at(t);
     ua.resize(static_cast<Eigen::Index>(active.size()));
     for (size_t k = 0; k < active.size(); ++k) ua[static_cast<Eigen::Index>(k)] = full[active[k]];
   };
@@ -140,10 +143,17 @@ SimulationResult simulate(const SimulationProblem& p, const SimulationOptions& o
     StepStatus st;
     if (expo) {
       // Split the step at input breakpoints: the interpolating polynomial needs a smooth input.
+      // An unsplit step is o.h itself, so that every one reuses one discretization however
+      // the grid's times round; the parts of a split step are met once, and applied without
+      // forming their exponentials.
       st = StepStatus::ok;
+      bool split = false;
       for (double b : p.breakpoints)
-        if (b > t + 1e-12 && b < t_target - 1e-12 && st == StepStatus::ok) st = expo->step(active_inputs, t, x, b - t);
-      if (st == StepStatus::ok) st = expo->step(active_inputs, t, x, t_target - t);
+        if (b > t + 1e-12 && b < t_target - 1e-12 && st == StepStatus::ok) {
+          st = expo->step(active_inputs, t, x, b - t, false);
+          split = true;
+        }
+      if (st == StepStatus::ok) st = split ? expo->step(active_inputs, t, x, t_target - t, false) : expo->step(active_inputs, t, x, o.h);
     } else if (o.method == Method::rkg) {
       st = rkg.step(f, t, x, o.h);
     } else {
@@ -151,8 +161,7 @@ SimulationResult simulate(const SimulationProblem& p, const SimulationOptions& o
     }
     t = t_target;  // no drift of the time grid
     ++res.steps;
-    inputs(t, u);
-    if (u.size() > 0) scale = std::max(scale, u.cwiseAbs().maxCoeff());
+    if (m > 0) scale = std::max(scale, input_at(t).cwiseAbs().maxCoeff());
     const double size = x.cwiseAbs().maxCoeff();
     bool runaway = false;
     if (st == StepStatus::ok && !expo && size > 1e3 * scale) {

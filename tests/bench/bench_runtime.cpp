@@ -1,6 +1,7 @@
 // Benchmarks of the emitted tractor solver and the runtime: RHS cost against a dense product,
 // the thesis's 1000-step RKG bump run, the stiff case by the exact method and by RK4 at the
-// step RK4 needs, emission and compilation of the solver.
+// step RK4 needs, emission and compilation of the solver. The *Ratio benchmarks time both sides
+// of a ratio in one run, alternating, and report each side and their quotient as counters.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <time.h>
 
 #include "derive/pipeline.hpp"
 #include "eomc/simulation.hpp"
@@ -77,6 +79,56 @@ eomc::rt::SimulationProblem bump_problem(Tractor& sys) {
   return p;
 }
 
+// This thread's CPU time in ns (the "CPU" column of the other benchmarks).
+double cpu_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e9 * static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec);
+}
+
+// Each iteration runs `a` then `b` `reps` times each; counters: the mean CPU time of one call
+// of each (ns) and b / a. Alternating spreads the machine's load changes over both sides.
+template <class A, class B>
+void time_ratio(benchmark::State& state, const char* a_name, A a, const char* b_name, B b, int reps) {
+  double ta = 0, tb = 0;
+  for (auto _ : state) {
+    double t0 = cpu_ns();
+    for (int r = 0; r < reps; ++r) a();
+    double t1 = cpu_ns();
+    for (int r = 0; r < reps; ++r) b();
+    double t2 = cpu_ns();
+    ta += t1 - t0;
+    tb += t2 - t1;
+  }
+  const double calls = static_cast<double>(state.iterations()) * reps;
+  state.counters[std::string(a_name) + "_ns"] = ta / calls;
+  state.counters[std::string(b_name) + "_ns"] = tb / calls;
+  state.counters[std::string(b_name) + "/" + a_name] = tb / ta;
+}
+
+// Goal: the emitted RHS at least 5 times faster than the dense product of the same matrices.
+void BM_RhsRatio(benchmark::State& state) {
+  Tractor sys;
+  Eigen::MatrixXd A = sys.A(), B = sys.B();
+  Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(58, -1, 1), u = Eigen::VectorXd::LinSpaced(39, 1, -1), dx(58), dy(58);
+  time_ratio(
+      state, "generated",
+      [&] {
+        sys.rhs(0, x.data(), u.data(), dx.data());
+        benchmark::DoNotOptimize(dx.data());
+        benchmark::ClobberMemory();
+      },
+      "dense",
+      [&] {
+        dy.noalias() = A * x;
+        dy.noalias() += B * u;
+        benchmark::DoNotOptimize(dy.data());
+        benchmark::ClobberMemory();
+      },
+      1000);
+}
+BENCHMARK(BM_RhsRatio);
+
 void BM_RkgBump1000Steps(benchmark::State& state) {
   Tractor sys;
   auto p = bump_problem(sys);
@@ -113,6 +165,26 @@ void BM_StiffBump(benchmark::State& state) {
   state.counters["steps"] = static_cast<double>(steps);
 }
 BENCHMARK(BM_StiffBump)->Args({10, 0})->Args({10, 1})->Args({100, 0})->Args({100, 1})->Unit(benchmark::kMillisecond);
+
+// Goal: at x100 axles the exponential method (1 ms) at least 5 times faster than RK4 at 0.9 of
+// its stability limit; both runs in one benchmark.
+void BM_StiffRatio(benchmark::State& state) {
+  Tractor sys;
+  sys.params().P_EI *= static_cast<double>(state.range(0));
+  sys.params().P_JG *= static_cast<double>(state.range(0));
+  sys.update();
+  auto p = bump_problem(sys);
+  eomc::rt::SimulationOptions e, r;
+  e.method = eomc::rt::Method::exponential;
+  e.h = 1e-3;
+  r.method = eomc::rt::Method::rk4;
+  r.h = 1.0 / std::ceil(1.0 / (0.9 * eomc::rt::rk4_step_limit(sys.A()).h_max));
+  e.output_every = r.output_every = 1000000;
+  time_ratio(
+      state, "exponential", [&] { benchmark::DoNotOptimize(eomc::rt::simulate(p, e)); }, "rk4",
+      [&] { benchmark::DoNotOptimize(eomc::rt::simulate(p, r)); }, 1);
+}
+BENCHMARK(BM_StiffRatio)->Arg(10)->Arg(100)->Unit(benchmark::kMillisecond);
 
 void BM_CompileEmittedSolver(benchmark::State& state) {
   auto tmp = std::filesystem::temp_directory_path() / "eomc-bench-compile.so";

@@ -42,7 +42,7 @@ Eigen::MatrixXd balance(Eigen::MatrixXd X, Eigen::VectorXd& d) {
 // formed). s and m minimize the work under theta^(m+1) / (m+1)! <= 1e-18, theta = |X|_1 / 2^s:
 // the remainder is below rounding at theta ~ 2, where the series does not cancel. For the x100
 // tractor at 1 ms (size 90, |X|_1 = 16.4 balanced) this is a third of the products of Eigen's
-// dense Pade 13 with its solve.
+// dense Pade 13 with its solve (in multiply-adds).
 Eigen::MatrixXd taylor_exp_block_upper(const Eigen::MatrixXd& X, Eigen::Index n) {
   const Eigen::Index size = X.rows(), r = size - n;
   const Eigen::SparseMatrix<double> S0 = X.sparseView();

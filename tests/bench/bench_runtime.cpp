@@ -137,6 +137,18 @@ void BM_RkgBump1000Steps(benchmark::State& state) {
   o.h = 1e-3;
   o.output_every = 20;
   for (auto _ : state) benchmark::DoNotOptimize(eomc::rt::simulate(p, o));
+  // The machine's speed in this run, for reading the absolute goal (0.6 ms) on a loaded machine:
+  // the dense product of BM_DenseRhs (630 ns when issue 13 was measured).
+  Eigen::MatrixXd A = sys.A(), B = sys.B();
+  Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(58, -1, 1), u = Eigen::VectorXd::LinSpaced(39, 1, -1), dx(58);
+  const double t0 = cpu_ns();
+  for (int r = 0; r < 20000; ++r) {
+    dx.noalias() = A * x;
+    dx.noalias() += B * u;
+    benchmark::DoNotOptimize(dx.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["dense_rhs_ns"] = (cpu_ns() - t0) / 20000;
 }
 BENCHMARK(BM_RkgBump1000Steps)->Unit(benchmark::kMillisecond);
 

@@ -355,10 +355,12 @@ zr = {{ expr = "{}*sin(2*Pi*t/0.1)", from = 0.0, to = 0.05 }}
                      method, linearized ? "true" : "false", h);
 }
 
-std::vector<CaseRun> run_bump(double h, const std::string& method, bool linearized) {
+std::vector<CaseRun> run_bump(double h, const std::string& method, bool linearized, bool compile = false) {
   Model m = load_model(data_path("models/quarter_car_liftoff.toml"));
   Scenario sc = load_scenario_from_string(bump_scenario(h, method, linearized), "bump.toml", m);
   SimulateRequest req;
+  req.model_path = data_path("models/quarter_car_liftoff.toml");
+  req.compile = compile;
   std::ostringstream err;
   return run_scenario(req, m, sc, err);
 }
@@ -412,6 +414,23 @@ TEST(ForceLawSimulation, HighBumpLiftsTheWheelWhereTheLinearModelPulls) {
   ASSERT_EQ(bdf[0].loss_intervals.size(), nl[0].loss_intervals.size());
   EXPECT_NEAR(bdf[0].loss_intervals[0].t_begin, nl[0].loss_intervals[0].t_begin, 1e-5);
   EXPECT_NEAR(bdf[0].loss_intervals[0].t_end, nl[0].loss_intervals[0].t_end, 1e-4);
+}
+
+// The emitted solver (System for the routes' own system, NonlinearSystem closing it by the
+// laws), compiled on the fly, integrates the same run as the interpreted model: the same
+// events, and states equal to round-off (the emitted rhs sums the same terms in its own order).
+TEST(ForceLawSimulation, EmittedSolverMatchesTheInterpretedModel) {
+  auto interpreted = run_bump(0.08, "dopri5", false);
+  auto emitted = run_bump(0.08, "dopri5", false, true);
+  ASSERT_NE(emitted[0].method.find("emitted"), std::string::npos) << emitted[0].method;
+  ASSERT_EQ(emitted[0].loss_intervals.size(), interpreted[0].loss_intervals.size());
+  for (size_t k = 0; k < emitted[0].loss_intervals.size(); ++k) {
+    EXPECT_NEAR(emitted[0].loss_intervals[k].t_begin, interpreted[0].loss_intervals[k].t_begin, 1e-9);
+    EXPECT_NEAR(emitted[0].loss_intervals[k].t_end, interpreted[0].loss_intervals[k].t_end, 1e-9);
+  }
+  ASSERT_EQ(emitted[0].rows.size(), interpreted[0].rows.size());
+  for (size_t i = 0; i < emitted[0].rows.size(); ++i)
+    for (size_t j = 1; j < 3; ++j) EXPECT_NEAR(emitted[0].rows[i][j], interpreted[0].rows[i][j], 1e-9) << i << "," << j;
 }
 
 }  // namespace

@@ -27,6 +27,7 @@
 #include "model/model_error.hpp"
 #include "model/symbols.hpp"
 #include "output/emit_cpp.hpp"
+#include "output/emit_force_laws.hpp"
 #include "output/emit_python.hpp"
 #include "output/output_files.hpp"
 #include "output/print_equations.hpp"
@@ -249,8 +250,15 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
       Derivation d = derive_model_file(o.model_path);
       report_sanity_warnings(d, err);
       check_unless_skipped(d, o, err);
-      std::vector<EmittedFile> files = emit_model(d, o.model_path, d.model->source_text);
-      if (emit_python) files.push_back(emit_python_module(d, o.model_path, d.model->source_text));
+      std::vector<EmittedFile> files;
+      if (d.nonlinear) {
+        // Gravity or force laws: the routes' own system closed by the laws (NonlinearSystem).
+        if (emit_python) throw unsupported({o.model_path, 0, 0}, "--python for a model with gravity or force laws");
+        files = emit_nonlinear_model(d, o.model_path, d.model->source_text);
+      } else {
+        files = emit_model(d, o.model_path, d.model->source_text);
+        if (emit_python) files.push_back(emit_python_module(d, o.model_path, d.model->source_text));
+      }
       int changed = write_if_changed(emit_dir, files);
       out << fmt::format("eomc emit: {} -> {} ({} file(s) changed)\n", o.model_path, emit_dir, changed);
       return exit_ok;

@@ -13,6 +13,7 @@
 
 #include "model/model_error.hpp"
 #include "output/emit_cpp.hpp"
+#include "output/emit_force_laws.hpp"
 
 namespace eomc {
 
@@ -92,11 +93,11 @@ void build_library(const std::vector<EmittedFile>& files, const std::filesystem:
 // The library loaded and its factory found, or the reason it is unusable (dlerror).
 struct Loaded {
   void* handle = nullptr;
-  rt::GeneratedModel* (*factory)() = nullptr;
+  void* factory = nullptr;
   std::string error;
 };
 
-Loaded load_library(const std::filesystem::path& lib, const std::string& name) {
+Loaded load_library(const std::filesystem::path& lib, const std::string& factory) {
   Loaded l;
   l.handle = dlopen(lib.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!l.handle) {
@@ -104,11 +105,34 @@ Loaded load_library(const std::filesystem::path& lib, const std::string& name) {
     l.error = e ? e : "dlopen failed";
     return l;
   }
-  l.factory = reinterpret_cast<rt::GeneratedModel* (*)()>(dlsym(l.handle, ("eomc_create_" + name).c_str()));
+  l.factory = dlsym(l.handle, factory.c_str());
   if (!l.factory) {
     dlclose(l.handle);
     l.handle = nullptr;
-    l.error = "it has no factory eomc_create_" + name;
+    l.error = "it has no factory " + factory;
+  }
+  return l;
+}
+
+// The emitted files compiled (or found in the cache) and loaded: the library and its factory.
+Loaded compile_files(const std::vector<EmittedFile>& files, const std::string& name, const std::string& factory, const std::string& model_path,
+                     std::ostream& log) {
+  const char* cxx_env = std::getenv("CXX");
+  std::string cxx = cxx_env && *cxx_env ? cxx_env : "c++";
+  std::string flags = fmt::format("-std=c++20 -O2 -fPIC -shared -I{} -I{}", quote(runtime_include_dir()), quote(EOMC_EIGEN_INCLUDE_DIR));
+  std::string key = fnv1a64(files[0].text + files[1].text + cxx + flags);
+  std::filesystem::path dir = cache_dir() / (name + "-" + key);
+  std::filesystem::path lib = dir / ("lib" + name + ".so");
+  if (!std::filesystem::exists(lib)) build_library(files, dir, lib, cxx, flags, model_path, name, log);
+  Loaded l = load_library(lib, factory);
+  if (!l.handle) {
+    // A corrupt cached library (truncated, overwritten, not a library): rebuilt once.
+    log << "eomc: the cached solver " << lib.string() << " is unusable (" << l.error << "); rebuilding it\n";
+    std::error_code ec;
+    std::filesystem::remove(lib, ec);
+    build_library(files, dir, lib, cxx, flags, model_path, name, log);
+    l = load_library(lib, factory);
+    if (!l.handle) throw ModelError({lib.string(), 0, 0}, fmt::format("cannot load the compiled solver: {}", l.error), exit_io_error);
   }
   return l;
 }
@@ -117,28 +141,23 @@ Loaded load_library(const std::filesystem::path& lib, const std::string& name) {
 
 std::shared_ptr<rt::GeneratedModel> compile_and_load(const Derivation& d, const std::string& model_path,
                                                      const std::string& model_bytes, std::ostream& log) {
-  auto files = emit_model(d, model_path, model_bytes);
-  const char* cxx_env = std::getenv("CXX");
-  std::string cxx = cxx_env && *cxx_env ? cxx_env : "c++";
-  std::string flags = fmt::format("-std=c++20 -O2 -fPIC -shared -I{} -I{}", quote(runtime_include_dir()), quote(EOMC_EIGEN_INCLUDE_DIR));
-  std::string key = fnv1a64(files[0].text + files[1].text + cxx + flags);
   const std::string& name = d.model->name;
-  std::filesystem::path dir = cache_dir() / (name + "-" + key);
-  std::filesystem::path lib = dir / ("lib" + name + ".so");
-  if (!std::filesystem::exists(lib)) build_library(files, dir, lib, cxx, flags, model_path, name, log);
-  Loaded l = load_library(lib, name);
-  if (!l.handle) {
-    // A corrupt cached library (truncated, overwritten, not a library): rebuilt once.
-    log << "eomc: the cached solver " << lib.string() << " is unusable (" << l.error << "); rebuilding it\n";
-    std::error_code ec;
-    std::filesystem::remove(lib, ec);
-    build_library(files, dir, lib, cxx, flags, model_path, name, log);
-    l = load_library(lib, name);
-    if (!l.handle) throw ModelError({lib.string(), 0, 0}, fmt::format("cannot load the compiled solver: {}", l.error), exit_io_error);
-  }
-  rt::GeneratedModel* model = l.factory();
+  Loaded l = compile_files(emit_model(d, model_path, model_bytes), name, "eomc_create_" + name, model_path, log);
+  rt::GeneratedModel* model = reinterpret_cast<rt::GeneratedModel* (*)()>(l.factory)();
   void* handle = l.handle;
   return std::shared_ptr<rt::GeneratedModel>(model, [handle](rt::GeneratedModel* m) {
+    delete m;
+    dlclose(handle);
+  });
+}
+
+std::shared_ptr<rt::NonlinearModel> compile_and_load_nonlinear(Derivation& d, const std::string& model_path, const std::string& model_bytes,
+                                                               std::ostream& log) {
+  const std::string& name = d.model->name;
+  Loaded l = compile_files(emit_nonlinear_model(d, model_path, model_bytes), name, "eomc_create_nonlinear_" + name, model_path, log);
+  rt::NonlinearModel* model = reinterpret_cast<rt::NonlinearModel* (*)()>(l.factory)();
+  void* handle = l.handle;
+  return std::shared_ptr<rt::NonlinearModel>(model, [handle](rt::NonlinearModel* m) {
     delete m;
     dlclose(handle);
   });

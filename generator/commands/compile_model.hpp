@@ -7,6 +7,7 @@
 
 #include "derive/pipeline.hpp"
 #include "eomc/generated_model.hpp"
+#include "eomc/nonlinear_model.hpp"
 
 namespace eomc {
 
@@ -20,5 +21,9 @@ namespace eomc {
 // does not load (truncated, corrupt, without its factory) is rebuilt once.
 std::shared_ptr<rt::GeneratedModel> compile_and_load(const Derivation& d, const std::string& model_path,
                                                      const std::string& model_bytes, std::ostream& log);
+// The same for a model with gravity or force laws: its NonlinearSystem (emit_force_laws.hpp).
+// `d` is left as it was.
+std::shared_ptr<rt::NonlinearModel> compile_and_load_nonlinear(Derivation& d, const std::string& model_path, const std::string& model_bytes,
+                                                               std::ostream& log);
 
 }  // namespace eomc

@@ -13,10 +13,12 @@
 namespace eomc {
 
 CaseRun run_nonlinear_case(const SimulateRequest& req, const Scenario& sc, const ScenarioCase& c, const Derivation& d,
-                           std::shared_ptr<const rt::RoadSynthesis> road) {
+                           std::shared_ptr<const rt::RoadSynthesis> road, const rt::NonlinearModel* compiled) {
   auto program = std::make_shared<const rt::NonlinearProgram>(compile_nonlinear_program(d));
-  rt::ForceLawModel model(program);
-  const Eigen::VectorXd xs = static_state_of(d, model);
+  rt::ForceLawModel interpreted(program);
+  const Eigen::VectorXd xs = static_state_of(d, interpreted);
+  const rt::NonlinearModel& model = compiled ? *compiled : interpreted;
+  const int nz = interpreted.linear_part().n_outputs();
   const std::vector<std::string>& coords = d.solved.coordinates;
   const auto n = static_cast<Eigen::Index>(coords.size());
 
@@ -49,6 +51,7 @@ CaseRun run_nonlinear_case(const SimulateRequest& req, const Scenario& sc, const
   const bool fixed = o.method == rt::NonlinearMethod::rkg || o.method == rt::NonlinearMethod::rk4;
   run.method = fixed ? fmt::format("{} at h = {} s (nonlinear)", rt::nonlinear_method_name(o.method), o.h)
                      : fmt::format("{} at rtol = {:g} (nonlinear)", rt::nonlinear_method_name(o.method), o.rtol);
+  if (compiled) run.method += ", emitted solver";
   rt::NonlinearResult r = rt::simulate_nonlinear(model, p, o);
   if (r.status != rt::NonlinearStatus::ok)
     throw ModelError({sc.file, c.loc.line, c.loc.column}, fmt::format("case '{}': {}", c.name, r.message), 6);
@@ -78,7 +81,6 @@ CaseRun run_nonlinear_case(const SimulateRequest& req, const Scenario& sc, const
     }
   }
   // Section stresses from the section loads in total (the model's outputs).
-  const int nz = model.linear_part().n_outputs();
   std::optional<StressOutputs> stresses;
   if (req.stresses || sc.stresses) {
     const SourceLoc asked_at = sc.stresses ? sc.stresses_loc : SourceLoc{d.model->file, 0, 0};

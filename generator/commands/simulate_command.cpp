@@ -98,9 +98,13 @@ std::vector<CaseRun> run_scenario(const SimulateRequest& req, const Model& base,
   std::vector<CaseRun> runs;
   std::shared_ptr<rt::GeneratedModel> compiled;
   std::map<std::string, double> compiled_values;  // what the compiled model holds now
+  std::shared_ptr<rt::NonlinearModel> compiled_nonlinear;
   if (req.compile) {
     Derivation defaults = derive_model(base);
-    compiled = compile_and_load(defaults, req.model_path, base.source_text, err);
+    if (defaults.nonlinear && defaults.symbols->has_nonlinear_elements())
+      compiled_nonlinear = compile_and_load_nonlinear(defaults, req.model_path, base.source_text, err);
+    else
+      compiled = compile_and_load(defaults, req.model_path, base.source_text, err);
     GiNaC::exmap values = defaults.symbols->parameter_values();
     for (const auto& p : base.parameters) compiled_values[p.name] = to_double(values.at(defaults.symbols->named(p.name)));
   }
@@ -113,12 +117,23 @@ std::vector<CaseRun> run_scenario(const SimulateRequest& req, const Model& base,
     if (!req.skip_check) require_identical_routes(d, 2);
     const bool linearized = c.linearized.value_or(sc.linearized);
     if (d.nonlinear && d.symbols->has_nonlinear_elements() && !linearized) {
-      if (req.compile)
-        throw unsupported(c.loc, fmt::format("case '{}': --compile for a model with force laws (it runs interpreted; or give the case "
-                                             "linearized = true)", c.name));
+      if (req.compile && !compiled_nonlinear)
+        throw unsupported(c.loc, fmt::format("case '{}': linearized = false with --compile on a model compiled linear", c.name));
       std::shared_ptr<const rt::RoadSynthesis> road;
       if (sc.road) road = std::make_shared<rt::RoadSynthesis>(synthesize_scenario_road(sc, d));
-      runs.push_back(run_nonlinear_case(req, sc, c, d, road));
+      if (compiled_nonlinear) {
+        // The emitted solver at this case's parameters (each set updates its matrices and laws).
+        auto* laws = dynamic_cast<rt::ForceLawModel*>(compiled_nonlinear.get());
+        if (!laws) internal_bug("the emitted nonlinear solver is not a force-law model");
+        GiNaC::exmap values = d.symbols->parameter_values();
+        for (const auto& p : base.parameters) {
+          double v = to_double(values.at(d.symbols->named(p.name)));
+          if (compiled_values[p.name] == v) continue;
+          laws->set_parameter(p.name, v);
+          compiled_values[p.name] = v;
+        }
+      }
+      runs.push_back(run_nonlinear_case(req, sc, c, d, road, compiled_nonlinear.get()));
       continue;
     }
     const SolvedSystem& s = d.solved;

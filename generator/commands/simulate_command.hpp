@@ -72,8 +72,10 @@ rt::RoadSynthesis synthesize_scenario_road(const Scenario& scenario, const Deriv
 // One case of a model with force laws, integrated nonlinear from its static equilibrium
 // (commands/nonlinear_case.cpp): coordinates as deviations from that equilibrium, interaction
 // forces in total (static and dynamic), and a column "<contact>.in_contact" per contact.
+// `compiled`: the emitted solver (simulate --compile) at the case's parameters, else null (the
+// interpreted model).
 CaseRun run_nonlinear_case(const SimulateRequest& req, const Scenario& sc, const ScenarioCase& c, const Derivation& d,
-                           std::shared_ptr<const rt::RoadSynthesis> road);
+                           std::shared_ptr<const rt::RoadSynthesis> road, const rt::NonlinearModel* compiled = nullptr);
 
 // The command: runs, then writes <dir>/<case>.csv and <dir>/plot.svg through temporary files
 // and renames, only when every case succeeded. Returns the exit code.

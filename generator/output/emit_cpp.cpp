@@ -99,7 +99,7 @@ EmitPlan plan_emission(const Derivation& d, const std::string& banner_path, cons
   // solve.cpp (K_red = K_dd - K_dc K_cc^-1 K_cd), so the solver matches the derivation exactly.
   plan.n = d.solved.coordinates.size();
   plan.ny = s.road().size();
-  plan.nf = s.n_load_inputs();  // the linear model's: no weight or tension columns
+  plan.nf = d.lagrange.load_inputs.size();  // a linear model's; the routes' own adds the weight and tensions
   for (size_t i = 0; i < m.coordinates.size(); ++i) (m.coordinates[i].massless ? plan.condensed : plan.dynamic).push_back(i);
   plan.n2 = 2 * plan.n;
   plan.nu = 2 * plan.ny + plan.nf;
@@ -219,7 +219,7 @@ std::string emit_header(const EmitPlan& plan, const Derivation& d) {
   std::vector<std::string> input_names;
   for (const auto& y : s.road_names()) input_names.push_back(y);
   for (const auto& y : s.road_names()) input_names.push_back(y + "_dot");
-  for (size_t k = 0; k < s.n_load_inputs(); ++k) input_names.push_back(s.load_names()[k]);
+  for (const auto& f : d.lagrange.load_inputs) input_names.push_back(f);
   h += name_array("kCoordinateNames", d.solved.coordinates);
   h += name_array("kInputNames", input_names);
   h += name_array("kOutputNames", std::vector<std::string>(plan.z0.unknowns.begin(), plan.z0.unknowns.begin() + static_cast<long>(plan.n_out)));

@@ -40,7 +40,7 @@ struct NonlinearProgram {
   MatrixProgram G, H;   // elongations: m x (all coordinates), m x (road inputs)
 };
 
-class ForceLawModel final : public NonlinearModel {
+class ForceLawModel : public NonlinearModel {
  public:
   // The interpreted model: the program's linear part evaluated by rt::InterpretedModel, with the
   // plain parameters given (NonlinearProgram::linear.parameters order; empty: defaults).

@@ -1,0 +1,174 @@
+// Emission of a model with gravity or force laws: its routes' own system (the weight and every
+// spring's tension as the last load inputs) as the emitted System, unrolled and sparse as any
+// linear solver, and NonlinearSystem: System closed by the laws (rt::ForceLawModel), whose
+// programs are emitted as tables. The generated code still depends only on the runtime.
+#include "output/emit_force_laws.hpp"
+
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "derive/solve.hpp"
+#include "model/model_error.hpp"
+#include "output/model_program.hpp"
+
+namespace eomc {
+
+namespace {
+
+const char* op_name(rt::Op op) {
+  switch (op) {
+    case rt::Op::constant: return "constant";
+    case rt::Op::time: return "time";
+    case rt::Op::variable: return "variable";
+    case rt::Op::add: return "add";
+    case rt::Op::mul: return "mul";
+    case rt::Op::pow: return "pow";
+    case rt::Op::sin: return "sin";
+    case rt::Op::cos: return "cos";
+    case rt::Op::tan: return "tan";
+    case rt::Op::exp: return "exp";
+    case rt::Op::log: return "log";
+    case rt::Op::sqrt: return "sqrt";
+    case rt::Op::sinh: return "sinh";
+    case rt::Op::cosh: return "cosh";
+    case rt::Op::tanh: return "tanh";
+    case rt::Op::abs: return "abs";
+    case rt::Op::bessel_i0: return "bessel_i0";
+    case rt::Op::bessel_i1: return "bessel_i1";
+  }
+  internal_bug("unknown program operation");
+}
+
+const char* kind_name(rt::ForceLaw::Kind k) {
+  switch (k) {
+    case rt::ForceLaw::Kind::linear: return "linear";
+    case rt::ForceLaw::Kind::contact: return "contact";
+    case rt::ForceLaw::Kind::gap: return "gap";
+    case rt::ForceLaw::Kind::progressive: return "progressive";
+    case rt::ForceLaw::Kind::asymmetric_damping: return "asymmetric_damping";
+    case rt::ForceLaw::Kind::expression: return "expression";
+  }
+  internal_bug("unknown law kind");
+}
+
+std::string literal(const std::string& s) {
+  std::string out = "\"";
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') out += '\\';
+    out += ch;
+  }
+  return out + "\"";
+}
+
+std::string program(const rt::ExpressionProgram& p) {
+  std::string out = "P({";
+  for (size_t i = 0; i < p.code.size(); ++i)
+    out += fmt::format("{}{{Op::{}, {:.17g}, {}}}", i ? ", " : "", op_name(p.code[i].op), p.code[i].value, p.code[i].arity);
+  return out + fmt::format("}}, {})", p.max_depth);
+}
+
+std::string matrix(const char* target, const rt::MatrixProgram& m) {
+  std::string out = fmt::format("  {}.rows = {};\n  {}.cols = {};\n", target, m.rows, target, m.cols);
+  for (const auto& e : m.entries) out += fmt::format("  {}.entries.push_back({{{}, {}, {}}});\n", target, e.row, e.col, program(e.value));
+  return out;
+}
+
+// Swaps the derivation's linear systems for the routes' own while it lives (emit_model reads
+// the former), back again however the emission ends.
+class RoutesSystemView {
+ public:
+  explicit RoutesSystemView(Derivation& d) : d_(d), solved_(unfolded_solution(d)) { swap(); }
+  ~RoutesSystemView() { swap(); }
+  RoutesSystemView(const RoutesSystemView&) = delete;
+  RoutesSystemView& operator=(const RoutesSystemView&) = delete;
+
+ private:
+  static SolvedSystem unfolded_solution(const Derivation& d) {
+    std::vector<SourceLoc> locs;
+    std::vector<bool> massless;
+    for (const auto& c : d.model->coordinates) {
+      locs.push_back(c.loc);
+      massless.push_back(c.massless);
+    }
+    return solve_accelerations(d.nonlinear->lagrange, d.symbols->parameter_values(), {d.model->file, 0, 0}, locs, massless);
+  }
+  void swap() {
+    std::swap(d_.lagrange, d_.nonlinear->lagrange);
+    std::swap(d_.newton, d_.nonlinear->newton);
+    std::swap(d_.solved, solved_);
+  }
+  Derivation& d_;
+  SolvedSystem solved_;
+};
+
+}  // namespace
+
+std::vector<EmittedFile> emit_nonlinear_model(Derivation& d, const std::string& banner_path, const std::string& model_bytes) {
+  if (!d.nonlinear) internal_bug("emit_nonlinear_model on a linear model");
+  const rt::NonlinearProgram np = compile_nonlinear_program(d);
+  std::vector<EmittedFile> files;
+  {
+    RoutesSystemView view(d);
+    files = emit_model(d, banner_path, model_bytes);
+  }
+  const std::string& ns = d.model->name;
+  std::string& h = files[0].text;
+  std::string& c = files[1].text;
+  h += fmt::format(R"(
+#include <memory>
+
+#include "eomc/force_law_model.hpp"
+
+namespace eomc::generated::{0} {{
+
+// The model closed by its force laws: System (its inputs go on past [y; y'; F] with the weight
+// and the springs' tensions) with the tensions from the laws, the exact Jacobian and the
+// switching functions of the contacts (rt::NonlinearModel).
+std::shared_ptr<const eomc::rt::NonlinearProgram> nonlinear_program();
+
+class NonlinearSystem : public eomc::rt::ForceLawModel {{
+ public:
+  NonlinearSystem() : eomc::rt::ForceLawModel(std::make_shared<System>(), nonlinear_program()) {{}}
+}};
+
+}}  // namespace eomc::generated::{0}
+
+extern "C" eomc::rt::NonlinearModel* eomc_create_nonlinear_{0}();
+)",
+                   ns);
+  std::string t = fmt::format("\nnamespace eomc::generated::{} {{\n\nnamespace {{\n\nusing eomc::rt::Op;\n\n", ns);
+  t += "eomc::rt::ExpressionProgram P(std::vector<eomc::rt::Instruction> code, int depth) {\n"
+       "  eomc::rt::ExpressionProgram p;\n  p.code = std::move(code);\n  p.max_depth = depth;\n  return p;\n}\n\n";
+  t += "std::shared_ptr<const eomc::rt::NonlinearProgram> build() {\n  auto np = std::make_shared<eomc::rt::NonlinearProgram>();\n";
+  t += "  eomc::rt::ModelProgram& linear = np->linear;\n";
+  t += fmt::format("  linear.name = {};\n", literal(np.linear.name));
+  for (size_t i = 0; i < np.linear.parameters.size(); ++i)
+    t += fmt::format("  linear.parameters.push_back({});\n  linear.defaults.push_back({:.17g});\n", literal(np.linear.parameters[i]),
+                     np.linear.defaults[i]);
+  for (const auto& dp : np.linear.derived) t += fmt::format("  linear.derived.push_back({});\n", program(dp));
+  for (int i : np.linear.dynamic) t += fmt::format("  linear.dynamic.push_back({});\n", i);
+  for (int i : np.linear.condensed) t += fmt::format("  linear.condensed.push_back({});\n", i);
+  t += fmt::format("  np->n_inputs = {};\n  np->gravity = {};\n", np.n_inputs, np.gravity ? "true" : "false");
+  for (const auto& l : np.laws) {
+    t += "  {\n    eomc::rt::LawProgram l;\n";
+    t += fmt::format("    l.name = {};\n    l.kind = eomc::rt::ForceLaw::Kind::{};\n", literal(l.name), kind_name(l.kind));
+    t += fmt::format("    l.compression_side = {};\n    l.tension_side = {};\n    l.switched_by = {};\n", l.compression_side ? "true" : "false",
+                     l.tension_side ? "true" : "false", l.switched_by);
+    for (auto [name, prog] : {std::pair{"k", &l.k}, std::pair{"c", &l.c}, std::pair{"clearance", &l.clearance}, std::pair{"bound", &l.bound},
+                              std::pair{"rebound", &l.rebound}, std::pair{"force", &l.force}, std::pair{"d_de", &l.d_de},
+                              std::pair{"d_dedot", &l.d_dedot}})
+      if (!prog->code.empty()) t += fmt::format("    l.{} = {};\n", name, program(*prog));
+    for (const auto& a : l.coefficients) t += fmt::format("    l.coefficients.push_back({});\n", program(a));
+    t += "    np->laws.push_back(std::move(l));\n  }\n";
+  }
+  t += matrix("np->G", np.G);
+  t += matrix("np->H", np.H);
+  t += "  return np;\n}\n\n}  // namespace\n\n";
+  t += "std::shared_ptr<const eomc::rt::NonlinearProgram> nonlinear_program() {\n  static const auto program = build();\n  return program;\n}\n\n";
+  t += fmt::format("}}  // namespace eomc::generated::{0}\n\neomc::rt::NonlinearModel* eomc_create_nonlinear_{0}() {{ return new eomc::generated::{0}::NonlinearSystem(); }}\n", ns);
+  c += t;
+  return files;
+}
+
+}  // namespace eomc

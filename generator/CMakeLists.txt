@@ -29,7 +29,7 @@ eomc_stage(model
 
 # The equations: kinematics, the Lagrange and Newton-Euler routes, bonds, exact solution.
 eomc_stage(derive
-  SOURCES linear_form.cpp kinematics.cpp lagrange_route.cpp newton_euler_route.cpp newton_euler_elements.cpp bonds.cpp gauss_jordan.cpp
+  SOURCES linear_form.cpp system_columns.cpp kinematics.cpp lagrange_route.cpp newton_euler_route.cpp newton_euler_elements.cpp bonds.cpp gauss_jordan.cpp
           solve.cpp pipeline.cpp
   BELOW model
   PUBLIC_LIBS Eigen3::Eigen)

@@ -22,7 +22,8 @@ add_executable(eomc_tests
   test_study.cpp
   test_frequency_response.cpp
   test_hardening.cpp
-  test_output_safety.cpp)
+  test_output_safety.cpp
+  test_generated_models.cpp)
 target_link_libraries(eomc_tests PRIVATE eomc_generator eomc_runtime eomc_model_tractor GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(eomc_tests PRIVATE
   EOMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

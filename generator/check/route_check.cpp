@@ -33,6 +33,7 @@ const MatrixRef kMatrices[] = {
 
 // Equal as rational functions of the parameters, derived parameters by their definitions.
 bool same(const SymbolTable& s, const ex& a, const ex& b) {
+  if (a.is_equal(b)) return true;  // most entries of a large model: both zero
   ex d = a - b;
   return d.is_zero() || d.normal().is_zero() || s.without_derived(d).normal().is_zero();
 }
@@ -140,6 +141,14 @@ CheckReport check_routes(const SymbolTable& symbols, const Kinematics& kin, cons
     }
     return *lagrange_parts;
   };
+  std::optional<std::vector<LinearSystem>> newton_parts;
+  auto parts_of_newton = [&]() -> const std::vector<LinearSystem>& {
+    if (!newton_parts) {
+      newton_parts.emplace();
+      for (const auto& p : newton.parts) newton_parts->push_back(p.contribution());
+    }
+    return *newton_parts;
+  };
 
   for (const MatrixRef& mr : kMatrices) {
     const GiNaC::matrix& L = lagrange.*(mr.m);
@@ -152,7 +161,8 @@ CheckReport check_routes(const SymbolTable& symbols, const Kinematics& kin, cons
         EntryDifference d{mr.name, lagrange.coordinates[i], column_name(lagrange, mr, j), L(i, j), N(i, j), {}};
         std::map<std::string, std::pair<ex, ex>> by_part;
         for (const auto& [name, sys] : parts_of_lagrange()) by_part[name].first = (sys.*(mr.m))(i, j);
-        for (const auto& p : newton.parts) by_part[p.kind + " '" + p.name + "'"].second = (p.contribution.*(mr.m))(i, j);
+        for (size_t k = 0; k < newton.parts.size(); ++k)
+          by_part[newton.parts[k].kind + " '" + newton.parts[k].name + "'"].second = (parts_of_newton()[k].*(mr.m))(i, j);
         for (const auto& [name, lv] : by_part) {
           if (same(symbols, lv.first, lv.second)) continue;
           std::string culprit = fmt::format("{}: Lagrange {}, Newton-Euler {}", name, to_text(lv.first.normal()), to_text(lv.second.normal()));
@@ -233,13 +243,13 @@ CheckReport check_routes(const SymbolTable& symbols, const Kinematics& kin, cons
     GiNaC::exmap values = random_parameter_point(symbols, p);
     SolvedSystem gl = solve_accelerations(lagrange, values, {symbols.model().file, 0, 0}, {}, massless);
     // The whole interaction system by Gauss-Jordan where it exists; else the projected system.
-    const GiNaC::matrix gn = newton.full_system ? solve_interactions(symbols, newton.interactions, values).G
+    const GiNaC::matrix gn = newton.full_system ? solve_interaction_accelerations(symbols, newton.interactions, values)
                                                 : solve_accelerations(newton.system, values, {symbols.model().file, 0, 0}, {}, massless).G;
     ++rep.points;
     for (unsigned i = 0; i < gl.G.rows(); ++i)
       for (unsigned j = 0; j < gl.G.cols(); ++j) {
         ++rep.g_entries_compared;
-        if (!(gl.G(i, j) - gn(i, j)).is_zero() && rep.g_mismatches.size() < 20)
+        if (!gl.G(i, j).is_equal(gn(i, j)) && !(gl.G(i, j) - gn(i, j)).is_zero() && rep.g_mismatches.size() < 20)
           rep.g_mismatches.push_back(fmt::format("point {}: G({}'', column {}): Lagrange {}, Newton-Euler {}", p + 1,
                                                  gl.coordinates[i], j + 1, to_double(gl.G(i, j)), to_double(gn(i, j))));
       }

@@ -39,8 +39,9 @@ ModesReport analyse_modes(const Derivation& d, const SolvedSystem& solved, const
     if (p.kind != "body") continue;
     r.bodies.push_back(p.name);
     GiNaC::matrix m(static_cast<unsigned>(dynamic.size()), static_cast<unsigned>(dynamic.size()));
+    const LinearSystem share = p.contribution();
     for (unsigned i = 0; i < m.rows(); ++i)
-      for (unsigned j = 0; j < m.cols(); ++j) m(i, j) = p.contribution.M(dynamic[i], dynamic[j]).subs(values).evalf();
+      for (unsigned j = 0; j < m.cols(); ++j) m(i, j) = share.M(dynamic[i], dynamic[j]).subs(values).evalf();
     parts.push_back(to_eigen(m));
   }
   for (const auto& mode : r.modes.undamped) r.energy.push_back(rt::energy_shares(mode.shape, parts));

@@ -26,7 +26,7 @@ const char* axis_name(int i) { return i == 0 ? "X" : i == 1 ? "Y" : "Z"; }
 
 // Value of a parameter expression at the model's parameter values, as a double.
 double value_at_defaults(const GiNaC::ex& e, const GiNaC::exmap& values) {
-  GiNaC::ex v = e.subs(values).evalf();
+  GiNaC::ex v = e.subs(values, GiNaC::subs_options::no_pattern).evalf();
   if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
     internal_bug("parameter expression did not evaluate: " + to_text(e));
   return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
@@ -37,6 +37,7 @@ double value_at_defaults(const GiNaC::ex& e, const GiNaC::exmap& values) {
 Kinematics::Kinematics(const SymbolTable& symbols) {
   const Model& m = symbols.model();
   GiNaC::exmap values = symbols.parameter_values();
+  const SymbolIndex coordinates(symbols.coordinates());
   for (const Body& b : m.bodies) {
     BodyMotion bm;
     std::string who = fmt::format("body '{}'", b.name);
@@ -58,10 +59,10 @@ Kinematics::Kinematics(const SymbolTable& symbols) {
     for (int i = 0; i < 3; ++i) {
       std::string wt = fmt::format("{} translation along {}", who, axis_name(i));
       bm.translation[i] = symbols.parse(b.translation[i], scope_parameters | scope_coordinates, wt);
-      require_linear_form(bm.translation[i], symbols.coordinates(), b.translation[i].loc, wt);
+      require_linear_form(bm.translation[i], coordinates, b.translation[i].loc, wt);
       std::string wr = fmt::format("{} rotation about {}", who, axis_name(i));
       bm.rotation[i] = symbols.parse(b.rotation[i], scope_parameters | scope_coordinates, wr);
-      require_linear_form(bm.rotation[i], symbols.coordinates(), b.rotation[i].loc, wr);
+      require_linear_form(bm.rotation[i], coordinates, b.rotation[i].loc, wr);
       for (size_t c = 0; c < m.coordinates.size(); ++c) {
         if (!m.coordinates[c].massless) continue;
         for (const auto* part : {&bm.translation[i], &bm.rotation[i]})

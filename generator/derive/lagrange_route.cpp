@@ -1,9 +1,12 @@
 // The Lagrange route of eomc, from energies to M, C, K and input matrices.
 #include "derive/lagrange_route.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "derive/linear_form.hpp"
+#include "derive/system_columns.hpp"
 #include "model/model_error.hpp"
 
 namespace eomc {
@@ -26,6 +29,8 @@ struct EnergyBuilder {
   const SymbolTable& sym;
   const Kinematics& kin;
   Energies out{0, 0, 0, {}, {}};
+  // Looked up where a symbol stands, not asked of every expression (large models).
+  SymbolIndex coordinates{sym.coordinates()}, motion{with_road(sym)}, load_inputs{sym.loads()};
 
   EnergyPart& begin(const char* kind, const std::string& name, const SourceLoc& loc) {
     out.parts.push_back(EnergyPart{kind, name, loc, 0, 0, 0, std::vector<ex>(sym.n_coordinates(), ex(0))});
@@ -40,11 +45,11 @@ struct EnergyBuilder {
   ex deflection(const std::optional<ExprText>& text, const ex& from_points, const std::string& what,
                 const SourceLoc& element_loc) const {
     if (!text) {
-      require_linear_form(from_points, sym.coordinates(), element_loc, what);
+      require_linear_form(from_points, coordinates, element_loc, what);
       return from_points;
     }
     ex e = sym.parse(*text, scope_parameters | scope_coordinates, what);
-    require_linear_form(e, sym.coordinates(), text->loc, what);
+    require_linear_form(e, coordinates, text->loc, what);
     return e;
   }
 
@@ -72,7 +77,7 @@ struct EnergyBuilder {
       ex y = sym.road_input(*s.input);
       elong += s.ends[0].is_ground() ? -y : y;
     }
-    require_linear_form(elong, with_road(sym), e.loc, who + " elongation");
+    require_linear_form(elong, motion, e.loc, who + " elongation");
     ex k = parse_param(s.stiffness, who + " stiffness");
     part.V += GiNaC::numeric(1, 2) * k * GiNaC::pow(elong, 2);
     if (s.damping) {
@@ -141,7 +146,7 @@ struct EnergyBuilder {
     GiNaC::matrix d(4, 1);
     for (int i = 0; i < 4; ++i) {
       d(i, 0) = sym.parse(b.dofs[i], scope_parameters | scope_coordinates, fmt::format("{} dofs[{}]", who, i));
-      require_linear_form(d(i, 0), sym.coordinates(), b.dofs[i].loc, fmt::format("{} dofs[{}]", who, i));
+      require_linear_form(d(i, 0), coordinates, b.dofs[i].loc, fmt::format("{} dofs[{}]", who, i));
     }
     GiNaC::matrix K = beam2_stiffness(sym, b, who);
     part.V += GiNaC::numeric(1, 2) * (d.transpose().mul(K).mul(d))(0, 0);
@@ -155,11 +160,11 @@ struct EnergyBuilder {
       for (int i = 0; i < 3; ++i) {
         std::string wf = fmt::format("{} force along {}", who, axis_letter(i));
         ex f = sym.parse(l.force[i], scope_parameters | scope_load_inputs, wf);
-        if (!f.is_zero()) require_linear_form(f, sym.loads(), l.force[i].loc, wf);
+        if (!f.is_zero()) require_linear_form(f, load_inputs, l.force[i].loc, wf);
         std::optional<ExprText> tu;
         if (l.displacement) tu = (*l.displacement)[i];
         ex ui = deflection(tu, u[i], fmt::format("{} displacement along {}", who, axis_letter(i)), l.loc);
-        for (size_t r = 0; r < sym.n_coordinates(); ++r) part.Q[r] += f * linear_coefficient(ui, sym.x(r));
+        for (const auto& [r, c] : linear_coefficients(ui, coordinates)) part.Q[r] += f * c;
       }
       if (!l.moment) continue;
       // A couple works on the body's rotation.
@@ -167,8 +172,8 @@ struct EnergyBuilder {
       for (int i = 0; i < 3; ++i) {
         std::string wm = fmt::format("{} moment about {}", who, axis_letter(i));
         ex mo = sym.parse((*l.moment)[i], scope_parameters | scope_load_inputs, wm);
-        if (!mo.is_zero()) require_linear_form(mo, sym.loads(), (*l.moment)[i].loc, wm);
-        for (size_t r = 0; r < sym.n_coordinates(); ++r) part.Q[r] += mo * linear_coefficient(th[i], sym.x(r));
+        if (!mo.is_zero()) require_linear_form(mo, load_inputs, (*l.moment)[i].loc, wm);
+        for (const auto& [r, c] : linear_coefficients(th[i], coordinates)) part.Q[r] += mo * c;
       }
     }
   }
@@ -204,17 +209,27 @@ Energies lagrange_energies(const SymbolTable& symbols, const Kinematics& kin) {
   }
   b.loads();
   Energies& en = b.out;
-  en.Q.assign(symbols.n_coordinates(), 0);
+  // One sum of all parts' terms each (adding part by part would rebuild a growing sum).
+  GiNaC::exvector T, V, F;
+  std::vector<GiNaC::exvector> Q(symbols.n_coordinates());
   for (auto& p : en.parts) {
     p.T = p.T.expand();
     p.V = p.V.expand();
     p.F = p.F.expand();
-    for (auto& q : p.Q) q = q.expand();
-    en.T += p.T;
-    en.V += p.V;
-    en.F += p.F;
-    for (size_t r = 0; r < en.Q.size(); ++r) en.Q[r] += p.Q[r];
+    T.push_back(p.T);
+    V.push_back(p.V);
+    F.push_back(p.F);
+    for (size_t r = 0; r < p.Q.size(); ++r)
+      if (!p.Q[r].is_zero()) {
+        p.Q[r] = p.Q[r].expand();
+        Q[r].push_back(p.Q[r]);
+      }
   }
+  en.T = GiNaC::add(T);
+  en.V = GiNaC::add(V);
+  en.F = GiNaC::add(F);
+  en.Q.assign(symbols.n_coordinates(), 0);
+  for (size_t r = 0; r < en.Q.size(); ++r) en.Q[r] = GiNaC::add(Q[r]);
   return en;
 }
 
@@ -224,33 +239,38 @@ LinearSystem lagrange_equations(const SymbolTable& s, const Energies& en) {
 
 LinearSystem lagrange_equations(const SymbolTable& s, const ex& T, const ex& V, const ex& F, const std::vector<ex>& Q) {
   const size_t n = s.n_coordinates();
-  const size_t ny = s.road().size(), nf = s.loads().size();
   LinearSystem sys = zero_system("Lagrange", s.coordinate_names(), s.road_names(), s.load_names());
+  // Coordinate r's equation needs only the energy terms that contain x_r or x_r': each term
+  // is filed once under the coordinates it contains, so a part touches only its own few rows.
+  const SymbolIndex rates(s.rates()), coordinates(s.coordinates());
+  std::vector<GiNaC::exvector> T_r(n), V_r(n), F_r(n);
+  auto file = [&](const ex& energy, std::vector<GiNaC::exvector>& into) {
+    for (const ex& t : terms_of(energy)) {
+      std::vector<size_t> rows = rates.present_in(t);
+      for (size_t r : coordinates.present_in(t)) rows.push_back(r);
+      std::sort(rows.begin(), rows.end());
+      rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
+      for (size_t r : rows) into[r].push_back(t);
+    }
+  };
+  file(T.expand(), T_r);
+  file(V.expand(), V_r);
+  file(F.expand(), F_r);
+  SystemColumns columns(s, sys);
   for (size_t r = 0; r < n; ++r) {
+    const ex Tr = GiNaC::add(T_r[r]), Vr = GiNaC::add(V_r[r]), Fr = GiNaC::add(F_r[r]);
     // d/dt of a function of q and q': chain rule through q' -> q'' and q -> q'.
-    ex p = T.diff(s.v(r));
-    ex dpdt = 0;
-    for (size_t j = 0; j < n; ++j) dpdt += p.diff(s.v(j)) * s.a(j) + p.diff(s.x(j)) * s.v(j);
-    ex eq = (dpdt - T.diff(s.x(r)) + F.diff(s.v(r)) + V.diff(s.x(r)) - Q[r]).expand();
-    ex rebuilt = 0;
-    for (size_t j = 0; j < n; ++j) {
-      sys.M(r, j) = eq.diff(s.a(j));
-      sys.C(r, j) = eq.diff(s.v(j));
-      sys.K(r, j) = eq.diff(s.x(j));
-      rebuilt += sys.M(r, j) * s.a(j) + sys.C(r, j) * s.v(j) + sys.K(r, j) * s.x(j);
-    }
-    for (size_t k = 0; k < ny; ++k) {
-      sys.B_road(r, k) = -eq.diff(s.road()[k]);
-      sys.B_road_rate(r, k) = -eq.diff(s.road_rates()[k]);
-      rebuilt -= sys.B_road(r, k) * s.road()[k] + sys.B_road_rate(r, k) * s.road_rates()[k];
-    }
-    for (size_t k = 0; k < nf; ++k) {
-      sys.B_load(r, k) = -eq.diff(s.loads()[k]);
-      rebuilt -= sys.B_load(r, k) * s.loads()[k];
-    }
+    ex p = Tr.diff(s.v(r));
+    GiNaC::exvector dpdt;
+    std::vector<size_t> in_p = rates.present_in(p);
+    for (size_t j : coordinates.present_in(p)) in_p.push_back(j);
+    std::sort(in_p.begin(), in_p.end());
+    in_p.erase(std::unique(in_p.begin(), in_p.end()), in_p.end());
+    for (size_t j : in_p) dpdt.push_back(p.diff(s.v(j)) * s.a(j) + p.diff(s.x(j)) * s.v(j));
+    ex eq = (GiNaC::add(dpdt) - Tr.diff(s.x(r)) + Fr.diff(s.v(r)) + Vr.diff(s.x(r)) - Q[r]).expand();
     // The energies were checked to be quadratic forms, so the equation is exactly linear.
-    if (!(eq - rebuilt).expand().is_zero())
-      internal_bug(fmt::format("Lagrange equation {} is not linear: {}", sys.coordinates[r], to_text((eq - rebuilt).expand())));
+    if (!columns.assign(r, eq, 1))
+      internal_bug(fmt::format("Lagrange equation {} is not linear: {}", sys.coordinates[r], to_text(eq)));
   }
   return sys;
 }

@@ -1,6 +1,7 @@
 // Linear-form checks with diagnostics that name the offending term.
 #include "derive/linear_form.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -15,38 +16,54 @@ std::string to_text(const GiNaC::ex& e) {
   return os.str();
 }
 
-namespace {
-
-bool depends_on_any(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& vars) {
-  for (const auto& v : vars)
-    if (e.has(v)) return true;
-  return false;
+SymbolIndex::SymbolIndex(const std::vector<GiNaC::symbol>& vars) : vars_(vars) {
+  for (size_t i = 0; i < vars_.size(); ++i) position_.emplace(vars_[i], i);
 }
 
-// Total degree of a product term in vars (or -1 when it is not a polynomial in them).
-int term_degree(const GiNaC::ex& term, const std::vector<GiNaC::symbol>& vars) {
-  int total = 0;
-  for (const auto& v : vars) {
-    if (!term.has(v)) continue;
-    if (!term.is_polynomial(v)) return -1;
-    total += term.degree(v);
+size_t SymbolIndex::find(const GiNaC::ex& s) const {
+  if (!GiNaC::is_a<GiNaC::symbol>(s)) return npos;
+  auto it = position_.find(s);
+  return it == position_.end() ? npos : it->second;
+}
+
+std::vector<size_t> SymbolIndex::present_in(const GiNaC::ex& e) const {
+  std::vector<size_t> out;
+  for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+    size_t i = find(*it);
+    if (i != npos) out.push_back(i);
   }
-  return total;
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
 }
 
-}  // namespace
-
-void require_linear_form(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& vars,
-                         const SourceLoc& loc, const std::string& what) {
-  GiNaC::ex ex = e.expand();
+std::vector<GiNaC::ex> terms_of(const GiNaC::ex& ex) {
   std::vector<GiNaC::ex> terms;
   if (GiNaC::is_a<GiNaC::add>(ex))
     for (size_t i = 0; i < ex.nops(); ++i) terms.push_back(ex.op(i));
   else
     terms.push_back(ex);
-  for (const auto& t : terms) {
+  return terms;
+}
+
+void require_linear_form(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& vars,
+                         const SourceLoc& loc, const std::string& what) {
+  require_linear_form(e, SymbolIndex(vars), loc, what);
+}
+
+void require_linear_form(const GiNaC::ex& e, const SymbolIndex& vars, const SourceLoc& loc, const std::string& what) {
+  GiNaC::ex ex = e.expand();
+  for (const auto& t : terms_of(ex)) {
     if (t.is_zero()) continue;
-    int d = term_degree(t, vars);
+    // Total degree of the term in the vars (-1 when it is not a polynomial in them).
+    int d = 0;
+    for (size_t i : vars.present_in(t)) {
+      if (!t.is_polynomial(vars[i])) {
+        d = -1;
+        break;
+      }
+      d += t.degree(vars[i]);
+    }
     if (d == 1) continue;
     if (d < 0)
       throw ModelError(loc, fmt::format("nonlinear term '{}' in {}: a small-motion model needs expressions linear in the coordinates", to_text(t), what));
@@ -55,11 +72,26 @@ void require_linear_form(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& v
     throw ModelError(loc, fmt::format("nonlinear term '{}' in {}: a product of coordinates makes the energy non-quadratic", to_text(t), what));
   }
   // Coefficients may still hide a coordinate inside a non-polynomial factor, e.g. x1/x2.
-  for (const auto& v : vars) {
-    GiNaC::ex c = linear_coefficient(ex, v);
-    if (depends_on_any(c, vars))
-      throw ModelError(loc, fmt::format("nonlinear term in {}: the coefficient of {} is '{}'", what, v.get_name(), to_text(c)));
+  for (size_t i : vars.present_in(ex)) {
+    GiNaC::ex c = linear_coefficient(ex, vars[i]);
+    if (!vars.present_in(c).empty())
+      throw ModelError(loc, fmt::format("nonlinear term in {}: the coefficient of {} is '{}'", what, vars[i].get_name(), to_text(c)));
   }
+}
+
+std::map<size_t, GiNaC::ex> linear_coefficients(const GiNaC::ex& e, const SymbolIndex& vars) {
+  std::map<size_t, GiNaC::exvector> parts;
+  for (const auto& t : terms_of(e.expand()))
+    for (size_t i : vars.present_in(t)) {
+      GiNaC::ex c = t.coeff(vars[i], 1);
+      if (!c.is_zero()) parts[i].push_back(c);
+    }
+  std::map<size_t, GiNaC::ex> out;
+  for (auto& [i, cs] : parts) {
+    GiNaC::ex sum = GiNaC::add(cs);
+    if (!sum.is_zero()) out.emplace(i, sum);
+  }
+  return out;
 }
 
 GiNaC::ex linear_coefficient(const GiNaC::ex& e, const GiNaC::symbol& var) {

@@ -12,7 +12,9 @@
 #include <vector>
 
 #include "derive/kinematics.hpp"
+#include "derive/linear_form.hpp"
 #include "derive/newton_euler_route.hpp"
+#include "derive/system_columns.hpp"
 #include "model/symbols.hpp"
 
 namespace eomc::detail {
@@ -62,11 +64,11 @@ class NewtonEulerBuilder {
   std::vector<ex> generalized(const std::string& body, const Vec3& r, const Vec3& f, const Vec3& m) const;
   static void accumulate(std::vector<ex>& into, const std::vector<ex>& q);
   LinearSystem from_generalized_force(const std::vector<ex>& Q) const;
+  static LinearSystem generalized_force_system(const SymbolTable& s, const std::vector<ex>& Q);
   LinearSystem empty_system() const;
   void add_part(const char* kind, const std::string& name, const std::vector<ex>& Q);
   void bodies();
   void assemble_interaction_system();
-  LinearSystem sum_parts() const;
 
   // The element steps (newton_euler_elements.cpp).
   ex input_motion(const Spring& s) const;
@@ -88,6 +90,8 @@ class NewtonEulerBuilder {
   const SymbolTable& sym_;
   const Kinematics& kin_;
   size_t n_ = 0;
+  SymbolIndex coordinates_;
+  SystemColumns* totals_ = nullptr;  // the sum of the parts, collected sparsely as they are added
   GiNaC::exmap to_accel_;
   std::map<std::string, BodyLoads> loads_;
   std::set<std::string> used_;

@@ -26,7 +26,7 @@ ex NewtonEulerBuilder::input_motion(const Spring& s) const {
 void NewtonEulerBuilder::shared_force(const std::string& name, const ex& form, const ex& law) {
   out_.full_system = false;
   std::vector<ex> Q(n_, 0);
-  for (size_t i = 0; i < n_; ++i) Q[i] = law * linear_coefficient(form, sym_.x(i));
+  for (const auto& [i, c] : linear_coefficients(form, coordinates_)) Q[i] = law * c;
   add_part("element", name, Q);
 }
 
@@ -203,8 +203,8 @@ void NewtonEulerBuilder::beam2(const Element& e, const Beam2& b) {
   for (int i = 0; i < 4; ++i) d(i, 0) = sym_.parse(b.dofs[i], scope_parameters | scope_coordinates, fmt::format("{} dofs[{}]", who, i));
   GiNaC::matrix f = beam2_stiffness(sym_, b, who).mul(d).mul_scalar(-1);
   std::vector<ex> Q(n_, 0);
-  for (size_t r = 0; r < n_; ++r)
-    for (int i = 0; i < 4; ++i) Q[r] += f(i, 0) * linear_coefficient(d(i, 0), sym_.x(r));
+  for (int i = 0; i < 4; ++i)
+    for (const auto& [r, c] : linear_coefficients(d(i, 0), coordinates_)) Q[r] += f(i, 0) * c;
   add_part("element", e.name, Q);
 }
 

@@ -4,6 +4,8 @@
 // interaction system E z = H w and the projected system are written here.
 #include "derive/newton_euler_route.hpp"
 
+#include <set>
+
 #include <fmt/format.h>
 
 #include "derive/linear_form.hpp"
@@ -27,7 +29,7 @@ Vec3 unit(int i) {
   return v;
 }
 
-NewtonEulerBuilder::NewtonEulerBuilder(const SymbolTable& s, const Kinematics& k) : sym_(s), kin_(k) {
+NewtonEulerBuilder::NewtonEulerBuilder(const SymbolTable& s, const Kinematics& k) : sym_(s), kin_(k), coordinates_(s.coordinates()) {
   for (size_t i = 0; i < s.n_coordinates(); ++i) to_accel_[s.x(i)] = s.a(i);
   n_ = s.n_coordinates();
 }
@@ -36,6 +38,9 @@ NewtonEulerResult NewtonEulerBuilder::build() {
   const Model& m = sym_.model();
   for (const Body& b : m.bodies) loads_[b.name];
   for (const auto& c : m.coordinates) out_.full_system = out_.full_system && !c.massless;
+  out_.system = empty_system();
+  SystemColumns totals(sym_, out_.system);
+  totals_ = &totals;
   // Joints that are bonds may be statically indeterminate (the tram's two frame joints carry
   // six reactions of rank five): the route is the projection, where reactions drop out.
   if (m.reduced_from_bonds) out_.full_system = false;
@@ -50,7 +55,8 @@ NewtonEulerResult NewtonEulerBuilder::build() {
   guides();
   bodies();
   if (out_.full_system) assemble_interaction_system();
-  out_.system = sum_parts();
+  totals.write(true);
+  totals_ = nullptr;
   return std::move(out_);
 }
 
@@ -82,33 +88,38 @@ std::vector<ex> NewtonEulerBuilder::generalized(const std::string& body, const V
   if (body == "ground") return Q;
   Vec3 u = kin_.displacement_at(body, r);
   Vec3 th = kin_.rotation(body);
-  for (size_t i = 0; i < n_; ++i) {
-    Vec3 du{linear_coefficient(u[0], sym_.x(i)), linear_coefficient(u[1], sym_.x(i)), linear_coefficient(u[2], sym_.x(i))};
-    Vec3 dth{linear_coefficient(th[0], sym_.x(i)), linear_coefficient(th[1], sym_.x(i)), linear_coefficient(th[2], sym_.x(i))};
-    Q[i] = dot(du, f) + dot(dth, m);
+  // Only the coordinates the body's motion contains have a share.
+  std::map<size_t, std::pair<Vec3, Vec3>> d;
+  for (int k = 0; k < 3; ++k) {
+    for (const auto& [i, c] : linear_coefficients(u[k], coordinates_)) {
+      auto& e = d.try_emplace(i, Vec3{0, 0, 0}, Vec3{0, 0, 0}).first->second;
+      e.first[k] = c;
+    }
+    for (const auto& [i, c] : linear_coefficients(th[k], coordinates_)) {
+      auto& e = d.try_emplace(i, Vec3{0, 0, 0}, Vec3{0, 0, 0}).first->second;
+      e.second[k] = c;
+    }
   }
+  for (const auto& [i, e] : d) Q[i] = dot(e.first, f) + dot(e.second, m);
   return Q;
 }
 
 void NewtonEulerBuilder::accumulate(std::vector<ex>& into, const std::vector<ex>& q) {
-  for (size_t i = 0; i < into.size(); ++i) into[i] += q[i];
+  for (size_t i = 0; i < into.size(); ++i)
+    if (!q[i].is_zero()) into[i] += q[i];
 }
 
 // Part of the projected system from a generalized force linear in q, q', y, y', F.
 LinearSystem NewtonEulerBuilder::from_generalized_force(const std::vector<ex>& Q) const {
-  LinearSystem ls = empty_system();
-  for (size_t r = 0; r < n_; ++r) {
-    ex q = Q[r].expand();
-    for (size_t j = 0; j < n_; ++j) {
-      ls.K(r, j) = -q.diff(sym_.x(j));
-      ls.C(r, j) = -q.diff(sym_.v(j));
-    }
-    for (size_t k = 0; k < sym_.road().size(); ++k) {
-      ls.B_road(r, k) = q.diff(sym_.road()[k]);
-      ls.B_road_rate(r, k) = q.diff(sym_.road_rates()[k]);
-    }
-    for (size_t k = 0; k < sym_.loads().size(); ++k) ls.B_load(r, k) = q.diff(sym_.loads()[k]);
-  }
+  return generalized_force_system(sym_, Q);
+}
+
+LinearSystem NewtonEulerBuilder::generalized_force_system(const SymbolTable& s, const std::vector<ex>& Q) {
+  LinearSystem ls = zero_system("Newton-Euler", s.coordinate_names(), s.road_names(), s.load_names());
+  SystemColumns columns(s, ls);  // K = -dQ/dq, C = -dQ/dq', B = dQ/d(input)
+  for (size_t r = 0; r < Q.size(); ++r)
+    if (!columns.add(r, Q[r].expand(), -1)) internal_bug("generalized force is not linear");
+  columns.write();
   return ls;
 }
 
@@ -117,29 +128,56 @@ LinearSystem NewtonEulerBuilder::empty_system() const {
 }
 
 void NewtonEulerBuilder::add_part(const char* kind, const std::string& name, const std::vector<ex>& Q) {
-  out_.parts.push_back({kind, name, from_generalized_force(Q)});
+  std::vector<ex> q(Q.size());
+  for (size_t r = 0; r < Q.size(); ++r) {
+    if (Q[r].is_zero()) continue;
+    q[r] = Q[r].expand();
+    // A generalized force is the negative of its left-hand-side terms.
+    if (!totals_->add(r, q[r], -1)) internal_bug(fmt::format("generalized force of {} '{}' is not linear", kind, name));
+  }
+  const SymbolTable* sym = &sym_;
+  out_.parts.push_back({kind, name, [sym, q] { return NewtonEulerBuilder::generalized_force_system(*sym, q); }});
 }
 
 void NewtonEulerBuilder::bodies() {
   for (const Body& b : sym_.model().bodies) {
     const auto& bm = kin_.body(b.name);
-    // Projected inertia: M = sum m Ju^T Ju + Jth^T I Jth.
-    LinearSystem part = empty_system();
-    GiNaC::matrix Ju(3, n_), Jt(3, n_);
-    for (int i = 0; i < 3; ++i)
-      for (size_t j = 0; j < n_; ++j) {
-        Ju(i, j) = linear_coefficient(bm.translation[i], sym_.x(j));
-        Jt(i, j) = linear_coefficient(bm.rotation[i], sym_.x(j));
+    // Projected inertia: M = sum m Ju^T Ju + Jth^T I Jth, over the coordinates the body's
+    // motion contains (its rows of Ju, Jth by coordinate).
+    std::array<std::map<size_t, ex>, 3> Ju, Jt;
+    std::set<size_t> own;
+    for (int i = 0; i < 3; ++i) {
+      Ju[i] = linear_coefficients(bm.translation[i], coordinates_);
+      Jt[i] = linear_coefficients(bm.rotation[i], coordinates_);
+      for (const auto& e : Ju[i]) own.insert(e.first);
+      for (const auto& e : Jt[i]) own.insert(e.first);
+    }
+    auto at = [](const std::map<size_t, ex>& row, size_t j) { auto it = row.find(j); return it == row.end() ? ex(0) : it->second; };
+    std::map<std::pair<size_t, size_t>, ex> Mb;
+    for (size_t i : own)
+      for (size_t j : own) {
+        ex e = 0;
+        for (int k = 0; k < 3; ++k) e += bm.mass * at(Ju[k], i) * at(Ju[k], j);
+        for (int k = 0; k < 3; ++k)
+          for (int l = 0; l < 3; ++l) e += at(Jt[k], i) * bm.inertia(k, l) * at(Jt[l], j);
+        e = e.expand();
+        if (e.is_zero()) continue;
+        Mb[{i, j}] = e;
+        if (!totals_->add(i, e * sym_.a(j))) internal_bug("body inertia is not linear: " + b.name);
       }
-    GiNaC::matrix Mb = Ju.transpose().mul(Ju).mul_scalar(bm.mass).add(Jt.transpose().mul(bm.inertia).mul(Jt));
-    for (size_t i = 0; i < n_; ++i)
-      for (size_t j = 0; j < n_; ++j) part.M(i, j) = Mb(i, j).expand();
-    out_.parts.push_back({"body", b.name, part});
+    const SymbolTable* symp = &sym_;
+    out_.parts.push_back({"body", b.name, [symp, Mb] {
+                            LinearSystem part = zero_system("Newton-Euler", symp->coordinate_names(), symp->road_names(), symp->load_names());
+                            for (const auto& [ij, e] : Mb) part.M(static_cast<unsigned>(ij.first), static_cast<unsigned>(ij.second)) = e;
+                            return part;
+                          }});
     // Newton-Euler balances (thesis eqs 8-56).
     const BodyLoads& L = loads_.at(b.name);
-    Vec3 acc{bm.translation[0].subs(to_accel_), bm.translation[1].subs(to_accel_), bm.translation[2].subs(to_accel_)};
+    // no_pattern: symbol keys looked up, not matched one by one against every coordinate.
+    const unsigned lookup = GiNaC::subs_options::no_pattern;
+    Vec3 acc{bm.translation[0].subs(to_accel_, lookup), bm.translation[1].subs(to_accel_, lookup), bm.translation[2].subs(to_accel_, lookup)};
     GiNaC::matrix alpha(3, 1);
-    for (int i = 0; i < 3; ++i) alpha(i, 0) = bm.rotation[i].subs(to_accel_);
+    for (int i = 0; i < 3; ++i) alpha(i, 0) = bm.rotation[i].subs(to_accel_, lookup);
     GiNaC::matrix Jalpha = bm.inertia.mul(alpha);
     std::array<ex, 6> bal;
     for (int i = 0; i < 3; ++i) {
@@ -178,38 +216,25 @@ void NewtonEulerBuilder::assemble_interaction_system() {
                                  "{} accelerations): the connections and sections do not determine every reaction",
                                  rows_.size(), z.size(), is.n_interactions, n_));
   }
-  is.E = GiNaC::matrix(rows_.size(), z.size());
-  is.H = GiNaC::matrix(rows_.size(), w.size());
+  is.E = SparseExMatrix(static_cast<unsigned>(rows_.size()), static_cast<unsigned>(z.size()));
+  is.H = SparseExMatrix(static_cast<unsigned>(rows_.size()), static_cast<unsigned>(w.size()));
+  // Every term of a row is one unknown or input times its coefficient: walk the terms once.
+  std::vector<GiNaC::symbol> zw = z;
+  zw.insert(zw.end(), w.begin(), w.end());
+  const SymbolIndex index(zw);
   for (size_t r = 0; r < rows_.size(); ++r) {
     ex row = rows_[r].second.expand();
     is.equations.push_back(rows_[r].first);
-    ex rebuilt = 0;
-    for (size_t j = 0; j < z.size(); ++j) {
-      is.E(r, j) = row.diff(z[j]);
-      rebuilt += is.E(r, j) * z[j];
+    const unsigned ur = static_cast<unsigned>(r);
+    for (const ex& t : terms_of(row)) {
+      if (t.is_zero()) continue;
+      std::vector<size_t> in = index.present_in(t);
+      ex c = in.size() == 1 ? t.diff(index[in[0]]) : ex(0);
+      if (in.size() != 1 || !index.present_in(c).empty()) internal_bug("Newton-Euler row is not linear: " + rows_[r].first);
+      if (in[0] < z.size()) is.E.add(ur, static_cast<unsigned>(in[0]), c);
+      else is.H.add(ur, static_cast<unsigned>(in[0] - z.size()), -c);
     }
-    for (size_t j = 0; j < w.size(); ++j) {
-      is.H(r, j) = -row.diff(w[j]);
-      rebuilt -= is.H(r, j) * w[j];
-    }
-    if (!(row - rebuilt).expand().is_zero()) internal_bug("Newton-Euler row is not linear: " + rows_[r].first);
   }
-}
-
-LinearSystem NewtonEulerBuilder::sum_parts() const {
-  LinearSystem total = empty_system();
-  for (const auto& p : out_.parts) {
-    total.M = total.M.add(p.contribution.M);
-    total.C = total.C.add(p.contribution.C);
-    total.K = total.K.add(p.contribution.K);
-    total.B_road = total.B_road.add(p.contribution.B_road);
-    total.B_road_rate = total.B_road_rate.add(p.contribution.B_road_rate);
-    total.B_load = total.B_load.add(p.contribution.B_load);
-  }
-  for (auto* m : {&total.M, &total.C, &total.K, &total.B_road, &total.B_road_rate, &total.B_load})
-    for (unsigned i = 0; i < m->rows(); ++i)
-      for (unsigned j = 0; j < m->cols(); ++j) (*m)(i, j) = (*m)(i, j).expand();
-  return total;
 }
 
 }  // namespace detail
@@ -220,33 +245,92 @@ NewtonEulerResult derive_newton_euler(const SymbolTable& symbols, const Kinemati
   return detail::NewtonEulerBuilder(symbols, kin).build();
 }
 
-SolvedInteractions solve_interactions(const SymbolTable& symbols, const InteractionSystem& sys, const GiNaC::exmap& values) {
-  auto numeric = [&](const GiNaC::matrix& m) {
-    RationalMatrix out(m.rows(), std::vector<GiNaC::numeric>(m.cols()));
+GiNaC::ex SparseExMatrix::operator()(unsigned i, unsigned j) const {
+  auto it = rows_[i].find(j);
+  return it == rows_[i].end() ? ex(0) : it->second;
+}
+
+void SparseExMatrix::add(unsigned i, unsigned j, const GiNaC::ex& v) {
+  auto [it, fresh] = rows_[i].emplace(j, v);
+  if (!fresh) it->second += v;
+  if (it->second.is_zero()) rows_[i].erase(it);
+}
+
+GiNaC::matrix SparseExMatrix::dense() const {
+  GiNaC::matrix m(rows(), cols_);
+  for (unsigned i = 0; i < rows(); ++i)
+    for (const auto& [j, v] : rows_[i]) m(i, j) = v;
+  return m;
+}
+
+namespace {
+
+// The interaction system at numeric values, solved: every unknown's row over w. Sparse where
+// all entries are exact (the solution is unique, so any pivot order gives the same numbers);
+// the thesis's dense largest-pivot order where evalf left a floating-point entry.
+std::vector<SparseRationalRow> solved_rows(const SymbolTable& symbols, const InteractionSystem& sys, const GiNaC::exmap& values) {
+  bool exact = true;
+  auto numeric = [&](const SparseExMatrix& m) {
+    std::vector<SparseRationalRow> out(m.rows());
     for (unsigned i = 0; i < m.rows(); ++i)
-      for (unsigned j = 0; j < m.cols(); ++j) {
-        ex v = m(i, j).is_zero() ? ex(0) : m(i, j).subs(values);
+      for (const auto& [j, e] : m.row(i)) {
+        ex v = e.subs(values, GiNaC::subs_options::no_pattern);  // symbol keys: looked up
         if (!GiNaC::is_a<GiNaC::numeric>(v)) v = v.evalf();
         if (!GiNaC::is_a<GiNaC::numeric>(v)) internal_bug("interaction system entry has free symbols");
-        out[i][j] = GiNaC::ex_to<GiNaC::numeric>(v);
+        const GiNaC::numeric& x = GiNaC::ex_to<GiNaC::numeric>(v);
+        exact = exact && x.is_rational();
+        if (!x.is_zero()) out[i].emplace_back(j, x);
       }
     return out;
   };
+  std::vector<SparseRationalRow> E = numeric(sys.E), H = numeric(sys.H);
   size_t bad = 0;
-  auto Z = gauss_jordan_solve(numeric(sys.E), numeric(sys.H), &bad);
+  std::optional<std::vector<SparseRationalRow>> Z;
+  if (exact) {
+    Z = sparse_gauss_jordan_solve(E, H, &bad);
+  } else {
+    auto dense = [](const std::vector<SparseRationalRow>& rows, size_t cols) {
+      RationalMatrix m(rows.size(), std::vector<GiNaC::numeric>(cols));
+      for (size_t i = 0; i < rows.size(); ++i)
+        for (const auto& [j, v] : rows[i]) m[i][j] = v;
+      return m;
+    };
+    auto D = gauss_jordan_solve(dense(E, sys.E.cols()), dense(H, sys.H.cols()), &bad);
+    if (D) {
+      Z.emplace(D->size());
+      for (size_t i = 0; i < D->size(); ++i)
+        for (size_t j = 0; j < (*D)[i].size(); ++j)
+          if (!(*D)[i][j].is_zero()) (*Z)[i].emplace_back(j, (*D)[i][j]);
+    }
+  }
   if (!Z)
     throw ModelError({symbols.model().file, 0, 0},
                      fmt::format("the Newton-Euler system is singular: no equation determines '{}' (a mechanism, or a reaction "
                                  "that no stiffness or inertia carries)", sys.unknowns[bad]));
+  return std::move(*Z);
+}
+
+GiNaC::matrix rows_as_matrix(const std::vector<SparseRationalRow>& Z, size_t from, size_t count, unsigned cols) {
+  GiNaC::matrix m(static_cast<unsigned>(count), cols);
+  for (size_t i = 0; i < count; ++i)
+    for (const auto& [j, v] : Z[from + i]) m(static_cast<unsigned>(i), static_cast<unsigned>(j)) = v;
+  return m;
+}
+
+}  // namespace
+
+SolvedInteractions solve_interactions(const SymbolTable& symbols, const InteractionSystem& sys, const GiNaC::exmap& values) {
+  std::vector<SparseRationalRow> Z = solved_rows(symbols, sys, values);
   SolvedInteractions s;
   s.unknowns = sys.unknowns;
   s.n_interactions = sys.n_interactions;
-  s.Z = to_matrix(*Z);
-  const size_t n = symbols.n_coordinates();
-  s.G = GiNaC::matrix(n, s.Z.cols());
-  for (size_t i = 0; i < n; ++i)
-    for (unsigned j = 0; j < s.Z.cols(); ++j) s.G(i, j) = s.Z(s.n_interactions + i, j);
+  s.Z = rows_as_matrix(Z, 0, Z.size(), sys.H.cols());
+  s.G = rows_as_matrix(Z, s.n_interactions, symbols.n_coordinates(), sys.H.cols());
   return s;
+}
+
+GiNaC::matrix solve_interaction_accelerations(const SymbolTable& symbols, const InteractionSystem& sys, const GiNaC::exmap& values) {
+  return rows_as_matrix(solved_rows(symbols, sys, values), sys.n_interactions, symbols.n_coordinates(), sys.H.cols());
 }
 
 }  // namespace eomc

@@ -3,6 +3,8 @@
 // connections, massless beam sections in compliance form, Hooke's law for springs.
 #pragma once
 
+#include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -17,10 +19,29 @@ namespace eomc {
 
 // One body's, element's or load's share of a derived system, to name the model items behind
 // an entry where the two routes differ.
+// The share is built when asked (only where the routes differ, or for a body's kinetic
+// energy): a dense system per part would cost O(n^2) for each of a large model's parts. It
+// refers to the SymbolTable the route was derived with.
 struct RoutePart {
   std::string kind;  // "body", "element" or "load"
   std::string name;
-  LinearSystem contribution;
+  std::function<LinearSystem()> contribution;
+};
+
+// A sparse matrix of expressions: its size and, per row, the nonzero entries by column.
+struct SparseExMatrix {
+  SparseExMatrix() = default;
+  SparseExMatrix(unsigned rows, unsigned cols) : cols_(cols), rows_(rows) {}
+  unsigned rows() const { return static_cast<unsigned>(rows_.size()); }
+  unsigned cols() const { return cols_; }
+  const std::map<unsigned, GiNaC::ex>& row(unsigned i) const { return rows_[i]; }
+  GiNaC::ex operator()(unsigned i, unsigned j) const;
+  void add(unsigned i, unsigned j, const GiNaC::ex& v);  // entry (i, j) += v
+  GiNaC::matrix dense() const;
+
+ private:
+  unsigned cols_ = 0;
+  std::vector<std::map<unsigned, GiNaC::ex>> rows_;
 };
 
 // A reaction that would do work: the body motions let a connection (or the axially rigid
@@ -38,7 +59,7 @@ struct WorkingReaction {
 struct InteractionSystem {
   std::vector<std::string> unknowns;   // interaction names, then "<coordinate>_ddot"
   std::vector<std::string> equations;  // a label per row
-  GiNaC::matrix E, H;
+  SparseExMatrix E, H;  // sparse: a large model has tens of thousands of rows, a few entries each
   size_t n_interactions = 0;
 };
 
@@ -73,5 +94,9 @@ struct SolvedInteractions {
 // carry), naming the unknown without a pivot.
 SolvedInteractions solve_interactions(const SymbolTable& symbols, const InteractionSystem& sys,
                                       const GiNaC::exmap& values);
+// The acceleration rows G alone (what the route check compares): the interaction rows of Z
+// are never formed densely.
+GiNaC::matrix solve_interaction_accelerations(const SymbolTable& symbols, const InteractionSystem& sys,
+                                              const GiNaC::exmap& values);
 
 }  // namespace eomc

@@ -3,6 +3,9 @@
 
 #include <fmt/format.h>
 
+#include <optional>
+
+#include "derive/gauss_jordan.hpp"
 #include "derive/linear_form.hpp"
 #include "model/model_error.hpp"
 
@@ -25,7 +28,8 @@ GiNaC::matrix numeric_matrix(const GiNaC::matrix& m, const GiNaC::exmap& values)
   GiNaC::matrix out(m.rows(), m.cols());
   for (unsigned i = 0; i < m.rows(); ++i)
     for (unsigned j = 0; j < m.cols(); ++j) {
-      GiNaC::ex v = m(i, j).subs(values).expand();
+      if (m(i, j).is_zero()) continue;  // most entries of a large model
+      GiNaC::ex v = m(i, j).subs(values, GiNaC::subs_options::no_pattern).expand();  // symbol keys: looked up
       if (!GiNaC::is_a<GiNaC::numeric>(v)) v = v.evalf();
       if (!GiNaC::is_a<GiNaC::numeric>(v)) internal_bug("matrix entry has free symbols: " + to_text(v));
       out(i, j) = v;
@@ -35,16 +39,36 @@ GiNaC::matrix numeric_matrix(const GiNaC::matrix& m, const GiNaC::exmap& values)
 
 namespace {
 
-
-}  // namespace
-
-namespace {
-
 GiNaC::matrix pick(const GiNaC::matrix& m, const std::vector<unsigned>& rows, const std::vector<unsigned>& cols) {
   GiNaC::matrix out(static_cast<unsigned>(rows.size()), static_cast<unsigned>(cols.size()));
   for (unsigned i = 0; i < rows.size(); ++i)
     for (unsigned j = 0; j < cols.size(); ++j) out(i, j) = m(rows[i], cols[j]);
   return out;
+}
+
+// G = M^-1 rhs by sparse exact elimination when every entry is an exact rational (the
+// solution is unique, so the numbers are those of the dense inverse); nullopt otherwise.
+std::optional<GiNaC::matrix> sparse_solve(const GiNaC::matrix& M, const GiNaC::matrix& rhs, bool& singular) {
+  auto rows = [](const GiNaC::matrix& m) -> std::optional<std::vector<SparseRationalRow>> {
+    std::vector<SparseRationalRow> out(m.rows());
+    for (unsigned i = 0; i < m.rows(); ++i)
+      for (unsigned j = 0; j < m.cols(); ++j) {
+        const GiNaC::ex& e = m(i, j);
+        if (e.is_zero()) continue;
+        if (!GiNaC::is_a<GiNaC::numeric>(e) || !GiNaC::ex_to<GiNaC::numeric>(e).is_rational()) return std::nullopt;
+        out[i].emplace_back(j, GiNaC::ex_to<GiNaC::numeric>(e));
+      }
+    return out;
+  };
+  auto E = rows(M), H = rows(rhs);
+  if (!E || !H) return std::nullopt;
+  auto Z = sparse_gauss_jordan_solve(*E, *H);
+  singular = !Z;
+  GiNaC::matrix G(M.rows(), rhs.cols());
+  if (Z)
+    for (unsigned i = 0; i < M.rows(); ++i)
+      for (const auto& [j, v] : (*Z)[i]) G(i, static_cast<unsigned>(j)) = v;
+  return G;
 }
 
 std::vector<unsigned> all(unsigned n) {
@@ -148,11 +172,18 @@ SolvedSystem solve_accelerations(const LinearSystem& sys, const GiNaC::exmap& va
     }
     for (unsigned k = 0; k < nf; ++k) rhs(i, s.col_load(k)) = s.B_load(i, k);
   }
+  const char* singular_m = "the mass matrix is singular: the body motions do not give every coordinate independent inertia";
+  bool singular = false;
+  if (auto G = sparse_solve(s.M, rhs, singular)) {
+    if (singular) throw ModelError(model_loc, singular_m);
+    s.G = std::move(*G);
+    return s;
+  }
   GiNaC::matrix inv;
   try {
     inv = s.M.inverse(GiNaC::solve_algo::gauss);
   } catch (const std::runtime_error&) {
-    throw ModelError(model_loc, "the mass matrix is singular: the body motions do not give every coordinate independent inertia");
+    throw ModelError(model_loc, singular_m);
   }
   s.G = inv.mul(rhs);
   return s;

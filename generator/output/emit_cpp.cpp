@@ -211,7 +211,8 @@ SetupTables setup_tables(const Derivation& d) {
   }
   const LinearSystem& L = d.lagrange;
   std::vector<const GiNaC::matrix*> mats = {&L.M, &L.C, &L.K, &L.B_road, &L.B_road_rate, &L.B_load};
-  if (d.newton.full_system) mats.insert(mats.end(), {&d.newton.interactions.E, &d.newton.interactions.H});
+  const GiNaC::matrix E = d.newton.interactions.E.dense(), H = d.newton.interactions.H.dense();
+  if (d.newton.full_system) mats.insert(mats.end(), {&E, &H});
   for (size_t k = 0; k < mats.size(); ++k)
     for (unsigned i = 0; i < mats[k]->rows(); ++i)
       for (unsigned j = 0; j < mats[k]->cols(); ++j)
@@ -303,7 +304,8 @@ std::string emit_update(const EmitPlan& plan, const Derivation& d) {
                    m.parameters.size());
   const InteractionSystem& is = d.newton.interactions;
   std::vector<const GiNaC::matrix*> mats = {&L.M, &L.C, &L.K, &L.B_road, &L.B_road_rate, &L.B_load};
-  if (d.newton.full_system) mats.insert(mats.end(), {&is.E, &is.H});
+  const GiNaC::matrix E = is.E.dense(), H = is.H.dense();
+  if (d.newton.full_system) mats.insert(mats.end(), {&E, &H});
   c += "  // M, C, K, B_y, B_ydot, B_F (M q'' + C q' + K q = B_y y + B_ydot y' + B_F F; both routes agree:\n"
        "  // eomc check), then E and H of the interaction system.\n";
   c += fmt::format("  Eigen::MatrixXd mats[{}] = {{", mats.size());

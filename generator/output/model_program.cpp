@@ -54,8 +54,8 @@ rt::ModelProgram compile_model_program(const Derivation& d) {
   p.B_road_rate = compile_matrix(L.B_road_rate, vars, loc, "B_ydot");
   p.B_load = compile_matrix(L.B_load, vars, loc, "B_F");
   if (d.newton.full_system) {
-    p.E = compile_matrix(d.newton.interactions.E, vars, loc, "E");
-    p.H = compile_matrix(d.newton.interactions.H, vars, loc, "H");
+    p.E = compile_matrix(d.newton.interactions.E.dense(), vars, loc, "E");
+    p.H = compile_matrix(d.newton.interactions.H.dense(), vars, loc, "H");
     p.n_outputs = static_cast<int>(d.newton.interactions.n_interactions);
     p.output_names.assign(d.newton.interactions.unknowns.begin(), d.newton.interactions.unknowns.begin() + p.n_outputs);
   }

@@ -75,6 +75,17 @@ void negative_elements(const Derivation& d, std::vector<SanityWarning>& out) {
 void modal_checks(const Derivation& d, double zero_tolerance, std::vector<SanityWarning>& out) {
   const Eigen::MatrixXd M = to_eigen(d.solved.M), K = to_eigen(d.solved.K);
   if (M.rows() == 0) return;
+  {
+    // The values alone first (several times cheaper for a large model): the shapes are needed
+    // only when a mode is zero or negative, and the values are the same either way.
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> values(K, M, Eigen::EigenvaluesOnly);
+    if (values.info() != Eigen::Success) return;
+    const Eigen::VectorXd& w2 = values.eigenvalues();
+    const double scale = w2.cwiseAbs().maxCoeff();
+    bool flagged = false;
+    for (Eigen::Index j = 0; j < w2.size(); ++j) flagged = flagged || w2[j] < 0 || std::fabs(w2[j]) <= zero_tolerance * scale;
+    if (!flagged) return;
+  }
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ges(K, M);
   if (ges.info() != Eigen::Success) return;
   const Eigen::VectorXd& w2 = ges.eigenvalues();

@@ -230,7 +230,7 @@ Energies lagrange_energies(const SymbolTable& symbols, const Kinematics& kin) {
   en.F = GiNaC::add(F);
   en.Q.assign(symbols.n_coordinates(), 0);
   for (size_t r = 0; r < en.Q.size(); ++r) en.Q[r] = GiNaC::add(Q[r]);
-  return en;
+  return std::move(en);  // en is the builder's: move, not copy, its parts
 }
 
 LinearSystem lagrange_equations(const SymbolTable& s, const Energies& en) {

@@ -128,15 +128,19 @@ LinearSystem NewtonEulerBuilder::empty_system() const {
 }
 
 void NewtonEulerBuilder::add_part(const char* kind, const std::string& name, const std::vector<ex>& Q) {
-  std::vector<ex> q(Q.size());
+  std::vector<std::pair<size_t, ex>> q;  // the nonzero rows only: a part touches a few
   for (size_t r = 0; r < Q.size(); ++r) {
     if (Q[r].is_zero()) continue;
-    q[r] = Q[r].expand();
+    q.emplace_back(r, Q[r].expand());
     // A generalized force is the negative of its left-hand-side terms.
-    if (!totals_->add(r, q[r], -1)) internal_bug(fmt::format("generalized force of {} '{}' is not linear", kind, name));
+    if (!totals_->add(r, q.back().second, -1)) internal_bug(fmt::format("generalized force of {} '{}' is not linear", kind, name));
   }
   const SymbolTable* sym = &sym_;
-  out_.parts.push_back({kind, name, [sym, q] { return NewtonEulerBuilder::generalized_force_system(*sym, q); }});
+  out_.parts.push_back({kind, name, [sym, q] {
+                          std::vector<ex> dense(sym->n_coordinates(), ex(0));
+                          for (const auto& [r, v] : q) dense[r] = v;
+                          return NewtonEulerBuilder::generalized_force_system(*sym, dense);
+                        }});
 }
 
 void NewtonEulerBuilder::bodies() {

@@ -162,9 +162,9 @@ SolvedSystem solve_accelerations(const LinearSystem& sys, const GiNaC::exmap& va
   }
   GiNaC::matrix rhs(n, 2 * n + 2 * ny + nf);
   for (unsigned i = 0; i < n; ++i) {
-    for (unsigned j = 0; j < n; ++j) {
-      rhs(i, s.col_x(j)) = -s.K(i, j);
-      rhs(i, s.col_v(j)) = -s.C(i, j);
+    for (unsigned j = 0; j < n; ++j) {  // a negated zero would be a new expression: skip them (large models)
+      if (!s.K(i, j).is_zero()) rhs(i, s.col_x(j)) = -s.K(i, j);
+      if (!s.C(i, j).is_zero()) rhs(i, s.col_v(j)) = -s.C(i, j);
     }
     for (unsigned k = 0; k < ny; ++k) {
       rhs(i, s.col_y(k)) = s.B_road(i, k);

@@ -17,13 +17,16 @@ std::string to_text(const GiNaC::ex& e) {
 }
 
 SymbolIndex::SymbolIndex(const std::vector<GiNaC::symbol>& vars) : vars_(vars) {
-  for (size_t i = 0; i < vars_.size(); ++i) position_.emplace(vars_[i], i);
+  for (size_t i = 0; i < vars_.size(); ++i)
+    if (find(vars_[i]) == npos) position_.emplace(GiNaC::ex(vars_[i]).gethash(), i);  // the first of repeats
 }
 
 size_t SymbolIndex::find(const GiNaC::ex& s) const {
   if (!GiNaC::is_a<GiNaC::symbol>(s)) return npos;
-  auto it = position_.find(s);
-  return it == position_.end() ? npos : it->second;
+  auto [from, to] = position_.equal_range(s.gethash());
+  for (auto it = from; it != to; ++it)
+    if (s.is_equal(vars_[it->second])) return it->second;
+  return npos;
 }
 
 std::vector<size_t> SymbolIndex::present_in(const GiNaC::ex& e) const {

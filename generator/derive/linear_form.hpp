@@ -3,6 +3,7 @@
 
 #include <map>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include <ginac/ginac.h>
@@ -26,7 +27,7 @@ class SymbolIndex {
 
  private:
   std::vector<GiNaC::symbol> vars_;
-  std::map<GiNaC::ex, size_t, GiNaC::ex_is_less> position_;
+  std::unordered_multimap<unsigned, size_t> position_;  // by hash (cached in each symbol), then compared
 };
 
 // Requires `e` to be linear and homogeneous in `vars`: no product of two of them, no

@@ -46,27 +46,37 @@ GiNaC::matrix pick(const GiNaC::matrix& m, const std::vector<unsigned>& rows, co
   return out;
 }
 
-// G = M^-1 rhs by sparse exact elimination when every entry is an exact rational (the
-// solution is unique, so the numbers are those of the dense inverse); nullopt otherwise.
-std::optional<GiNaC::matrix> sparse_solve(const GiNaC::matrix& M, const GiNaC::matrix& rhs, bool& singular) {
-  auto rows = [](const GiNaC::matrix& m) -> std::optional<std::vector<SparseRationalRow>> {
-    std::vector<SparseRationalRow> out(m.rows());
-    for (unsigned i = 0; i < m.rows(); ++i)
-      for (unsigned j = 0; j < m.cols(); ++j) {
-        const GiNaC::ex& e = m(i, j);
-        if (e.is_zero()) continue;
-        if (!GiNaC::is_a<GiNaC::numeric>(e) || !GiNaC::ex_to<GiNaC::numeric>(e).is_rational()) return std::nullopt;
-        out[i].emplace_back(j, GiNaC::ex_to<GiNaC::numeric>(e));
-      }
-    return out;
+// G = M^-1 [-K, -C, B_y, B_ydot, B_F] by sparse exact elimination when every entry is an exact
+// rational (the solution is unique, so the numbers are those of the dense inverse); nullopt
+// otherwise. The right-hand side is read block by block into sparse rows, never formed densely.
+std::optional<GiNaC::matrix> sparse_solve(const SolvedSystem& s, bool& singular) {
+  const unsigned n = s.M.rows();
+  bool exact = true;
+  auto put = [&](SparseRationalRow& row, size_t col, const GiNaC::ex& e, bool negate) {
+    if (e.is_zero()) return;
+    if (!GiNaC::is_a<GiNaC::numeric>(e) || !GiNaC::ex_to<GiNaC::numeric>(e).is_rational()) {
+      exact = false;
+      return;
+    }
+    const GiNaC::numeric& v = GiNaC::ex_to<GiNaC::numeric>(e);
+    row.emplace_back(col, negate ? -v : v);
   };
-  auto E = rows(M), H = rows(rhs);
-  if (!E || !H) return std::nullopt;
-  auto Z = sparse_gauss_jordan_solve(*E, *H);
+  std::vector<SparseRationalRow> E(n), H(n);
+  for (unsigned i = 0; i < n && exact; ++i) {
+    for (unsigned j = 0; j < n; ++j) put(E[i], j, s.M(i, j), false);
+    // One loop per column block, in the order of the columns.
+    for (unsigned j = 0; j < n; ++j) put(H[i], s.col_x(j), s.K(i, j), true);
+    for (unsigned j = 0; j < n; ++j) put(H[i], s.col_v(j), s.C(i, j), true);
+    for (unsigned k = 0; k < s.B_road.cols(); ++k) put(H[i], s.col_y(k), s.B_road(i, k), false);
+    for (unsigned k = 0; k < s.B_road_rate.cols(); ++k) put(H[i], s.col_ydot(k), s.B_road_rate(i, k), false);
+    for (unsigned k = 0; k < s.B_load.cols(); ++k) put(H[i], s.col_load(k), s.B_load(i, k), false);
+  }
+  if (!exact) return std::nullopt;
+  auto Z = sparse_gauss_jordan_solve(E, H);
   singular = !Z;
-  GiNaC::matrix G(M.rows(), rhs.cols());
+  GiNaC::matrix G(n, static_cast<unsigned>(s.col_load(s.B_load.cols())));
   if (Z)
-    for (unsigned i = 0; i < M.rows(); ++i)
+    for (unsigned i = 0; i < n; ++i)
       for (const auto& [j, v] : (*Z)[i]) G(i, static_cast<unsigned>(j)) = v;
   return G;
 }
@@ -160,6 +170,13 @@ SolvedSystem solve_accelerations(const LinearSystem& sys, const GiNaC::exmap& va
     for (const auto& c : no_inertia) names += (names.empty() ? "" : ", ") + c;
     throw ModelError(at, fmt::format("the mass matrix is singular: coordinate(s) {} carry no mass or inertia (no body's motion contains them; mark a node without mass 'massless = true')", names));
   }
+  const char* singular_m = "the mass matrix is singular: the body motions do not give every coordinate independent inertia";
+  bool singular = false;
+  if (auto G = sparse_solve(s, singular)) {
+    if (singular) throw ModelError(model_loc, singular_m);
+    s.G = std::move(*G);
+    return s;
+  }
   GiNaC::matrix rhs(n, 2 * n + 2 * ny + nf);
   for (unsigned i = 0; i < n; ++i) {
     for (unsigned j = 0; j < n; ++j) {  // a negated zero would be a new expression: skip them (large models)
@@ -171,13 +188,6 @@ SolvedSystem solve_accelerations(const LinearSystem& sys, const GiNaC::exmap& va
       rhs(i, s.col_ydot(k)) = s.B_road_rate(i, k);
     }
     for (unsigned k = 0; k < nf; ++k) rhs(i, s.col_load(k)) = s.B_load(i, k);
-  }
-  const char* singular_m = "the mass matrix is singular: the body motions do not give every coordinate independent inertia";
-  bool singular = false;
-  if (auto G = sparse_solve(s.M, rhs, singular)) {
-    if (singular) throw ModelError(model_loc, singular_m);
-    s.G = std::move(*G);
-    return s;
   }
   GiNaC::matrix inv;
   try {

@@ -303,14 +303,40 @@ LinearSystem linearize(const LinearSystem& routes, const SymbolTable& sym, const
 
 InteractionSystem linearize(const InteractionSystem& sys, const SymbolTable& sym, const std::vector<NonlinearElement>& elements,
                             const std::vector<LawTangent>& tangents) {
-  // E z = H w, w = [q; q'; y; y'; F]: the tension's column of H goes to its tangent's columns.
-  InteractionSystem s = sys;
+  // E z = H w, w = [q; q'; y; y'; F]: the tension's column of H goes to its tangent's columns,
+  // the weight's and the tensions' columns are dropped.
   const auto n = static_cast<unsigned>(sym.n_coordinates()), ny = static_cast<unsigned>(sym.road().size());
-  const unsigned loads0 = 2 * n + 2 * ny;
-  for (size_t k = 0; k < elements.size(); ++k)
-    fold_column(sys.H, loads0 + static_cast<unsigned>(elements[k].column), Columns{&s.H, 0, &s.H, n, &s.H, 2 * n, &s.H, 2 * n + ny, +1},
-                sym, elements[k], tangents[k]);
-  s.H = first_columns(s.H, loads0 + static_cast<unsigned>(sym.n_load_inputs()));
+  const unsigned loads0 = 2 * n + 2 * ny, kept = loads0 + static_cast<unsigned>(sym.n_load_inputs());
+  InteractionSystem s;
+  s.unknowns = sys.unknowns;
+  s.equations = sys.equations;
+  s.E = sys.E;
+  s.n_interactions = sys.n_interactions;
+  s.H = SparseExMatrix(sys.H.rows(), kept);
+  for (unsigned r = 0; r < sys.H.rows(); ++r)
+    for (const auto& [c, v] : sys.H.row(r))
+      if (c < kept) s.H.add(r, c, v);
+  for (size_t k = 0; k < elements.size(); ++k) {
+    const NonlinearElement& el = elements[k];
+    const LawTangent& t = tangents[k];
+    const unsigned col = loads0 + static_cast<unsigned>(el.column);
+    for (unsigned r = 0; r < sys.H.rows(); ++r) {
+      const ex b = sys.H(r, col);
+      if (b.is_zero()) continue;
+      for (size_t i = 0; i < sym.n_coordinates(); ++i) {
+        const ex g = linear_coefficient(el.elongation, sym.x(i));
+        if (g.is_zero()) continue;
+        s.H.add(r, static_cast<unsigned>(i), (b * t.k * g).expand());
+        s.H.add(r, n + static_cast<unsigned>(i), (b * t.c * g).expand());
+      }
+      for (size_t l = 0; l < sym.road().size(); ++l) {
+        const ex h = linear_coefficient(el.elongation, sym.road()[l]);
+        if (h.is_zero()) continue;
+        s.H.add(r, 2 * n + static_cast<unsigned>(l), (b * t.k * h).expand());
+        s.H.add(r, 2 * n + ny + static_cast<unsigned>(l), (b * t.c * h).expand());
+      }
+    }
+  }
   return s;
 }
 

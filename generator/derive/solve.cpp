@@ -3,6 +3,9 @@
 
 #include <fmt/format.h>
 
+#include <optional>
+
+#include "derive/gauss_jordan.hpp"
 #include "derive/linear_form.hpp"
 #include "model/model_error.hpp"
 
@@ -25,7 +28,8 @@ GiNaC::matrix numeric_matrix(const GiNaC::matrix& m, const GiNaC::exmap& values)
   GiNaC::matrix out(m.rows(), m.cols());
   for (unsigned i = 0; i < m.rows(); ++i)
     for (unsigned j = 0; j < m.cols(); ++j) {
-      GiNaC::ex v = m(i, j).subs(values).expand();
+      if (m(i, j).is_zero()) continue;  // most entries of a large model
+      GiNaC::ex v = m(i, j).subs(values, GiNaC::subs_options::no_pattern).expand();  // symbol keys: looked up
       if (!GiNaC::is_a<GiNaC::numeric>(v)) v = v.evalf();
       if (!GiNaC::is_a<GiNaC::numeric>(v)) internal_bug("matrix entry has free symbols: " + to_text(v));
       out(i, j) = v;
@@ -35,16 +39,46 @@ GiNaC::matrix numeric_matrix(const GiNaC::matrix& m, const GiNaC::exmap& values)
 
 namespace {
 
-
-}  // namespace
-
-namespace {
-
 GiNaC::matrix pick(const GiNaC::matrix& m, const std::vector<unsigned>& rows, const std::vector<unsigned>& cols) {
   GiNaC::matrix out(static_cast<unsigned>(rows.size()), static_cast<unsigned>(cols.size()));
   for (unsigned i = 0; i < rows.size(); ++i)
     for (unsigned j = 0; j < cols.size(); ++j) out(i, j) = m(rows[i], cols[j]);
   return out;
+}
+
+// G = M^-1 [-K, -C, B_y, B_ydot, B_F] by sparse exact elimination when every entry is an exact
+// rational (the solution is unique, so the numbers are those of the dense inverse); nullopt
+// otherwise. The right-hand side is read block by block into sparse rows, never formed densely.
+std::optional<GiNaC::matrix> sparse_solve(const SolvedSystem& s, bool& singular) {
+  const unsigned n = s.M.rows();
+  bool exact = true;
+  auto put = [&](SparseRationalRow& row, size_t col, const GiNaC::ex& e, bool negate) {
+    if (e.is_zero()) return;
+    if (!GiNaC::is_a<GiNaC::numeric>(e) || !GiNaC::ex_to<GiNaC::numeric>(e).is_rational()) {
+      exact = false;
+      return;
+    }
+    const GiNaC::numeric& v = GiNaC::ex_to<GiNaC::numeric>(e);
+    row.emplace_back(col, negate ? -v : v);
+  };
+  std::vector<SparseRationalRow> E(n), H(n);
+  for (unsigned i = 0; i < n && exact; ++i) {
+    for (unsigned j = 0; j < n; ++j) put(E[i], j, s.M(i, j), false);
+    // One loop per column block, in the order of the columns.
+    for (unsigned j = 0; j < n; ++j) put(H[i], s.col_x(j), s.K(i, j), true);
+    for (unsigned j = 0; j < n; ++j) put(H[i], s.col_v(j), s.C(i, j), true);
+    for (unsigned k = 0; k < s.B_road.cols(); ++k) put(H[i], s.col_y(k), s.B_road(i, k), false);
+    for (unsigned k = 0; k < s.B_road_rate.cols(); ++k) put(H[i], s.col_ydot(k), s.B_road_rate(i, k), false);
+    for (unsigned k = 0; k < s.B_load.cols(); ++k) put(H[i], s.col_load(k), s.B_load(i, k), false);
+  }
+  if (!exact) return std::nullopt;
+  auto Z = sparse_gauss_jordan_solve(E, H);
+  singular = !Z;
+  GiNaC::matrix G(n, static_cast<unsigned>(s.col_load(s.B_load.cols())));
+  if (Z)
+    for (unsigned i = 0; i < n; ++i)
+      for (const auto& [j, v] : (*Z)[i]) G(i, static_cast<unsigned>(j)) = v;
+  return G;
 }
 
 std::vector<unsigned> all(unsigned n) {
@@ -136,11 +170,18 @@ SolvedSystem solve_accelerations(const LinearSystem& sys, const GiNaC::exmap& va
     for (const auto& c : no_inertia) names += (names.empty() ? "" : ", ") + c;
     throw ModelError(at, fmt::format("the mass matrix is singular: coordinate(s) {} carry no mass or inertia (no body's motion contains them; mark a node without mass 'massless = true')", names));
   }
+  const char* singular_m = "the mass matrix is singular: the body motions do not give every coordinate independent inertia";
+  bool singular = false;
+  if (auto G = sparse_solve(s, singular)) {
+    if (singular) throw ModelError(model_loc, singular_m);
+    s.G = std::move(*G);
+    return s;
+  }
   GiNaC::matrix rhs(n, 2 * n + 2 * ny + nf);
   for (unsigned i = 0; i < n; ++i) {
-    for (unsigned j = 0; j < n; ++j) {
-      rhs(i, s.col_x(j)) = -s.K(i, j);
-      rhs(i, s.col_v(j)) = -s.C(i, j);
+    for (unsigned j = 0; j < n; ++j) {  // a negated zero would be a new expression: skip them (large models)
+      if (!s.K(i, j).is_zero()) rhs(i, s.col_x(j)) = -s.K(i, j);
+      if (!s.C(i, j).is_zero()) rhs(i, s.col_v(j)) = -s.C(i, j);
     }
     for (unsigned k = 0; k < ny; ++k) {
       rhs(i, s.col_y(k)) = s.B_road(i, k);
@@ -152,7 +193,7 @@ SolvedSystem solve_accelerations(const LinearSystem& sys, const GiNaC::exmap& va
   try {
     inv = s.M.inverse(GiNaC::solve_algo::gauss);
   } catch (const std::runtime_error&) {
-    throw ModelError(model_loc, "the mass matrix is singular: the body motions do not give every coordinate independent inertia");
+    throw ModelError(model_loc, singular_m);
   }
   s.G = inv.mul(rhs);
   return s;

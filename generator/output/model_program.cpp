@@ -67,8 +67,8 @@ rt::ModelProgram program_of(const Derivation& d, const LinearSystem& L, const Ne
   p.B_road_rate = compile_matrix(L.B_road_rate, vars, loc, "B_ydot");
   p.B_load = compile_matrix(L.B_load, vars, loc, "B_F");
   if (newton.full_system) {
-    p.E = compile_matrix(newton.interactions.E, vars, loc, "E");
-    p.H = compile_matrix(newton.interactions.H, vars, loc, "H");
+    p.E = compile_matrix(newton.interactions.E.dense(), vars, loc, "E");
+    p.H = compile_matrix(newton.interactions.H.dense(), vars, loc, "H");
     p.n_outputs = static_cast<int>(newton.interactions.n_interactions);
     p.output_names.assign(newton.interactions.unknowns.begin(), newton.interactions.unknowns.begin() + p.n_outputs);
   }

@@ -3,6 +3,7 @@
 // it, and the runtime model's exact Jacobian against finite differences.
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -431,6 +432,36 @@ TEST(ForceLawSimulation, EmittedSolverMatchesTheInterpretedModel) {
   ASSERT_EQ(emitted[0].rows.size(), interpreted[0].rows.size());
   for (size_t i = 0; i < emitted[0].rows.size(); ++i)
     for (size_t j = 1; j < 3; ++j) EXPECT_NEAR(emitted[0].rows[i][j], interpreted[0].rows[i][j], 1e-9) << i << "," << j;
+}
+
+// The tractor over twice the thesis's bump (models/tractor_liftoff/bump.toml): the left rear
+// wheels' bump throws the right rear inner (K43) and left rear outer (K73) wheels off the road.
+// Their tyre forces (on the wheel along +Z, down: the road's push is negative) never pull in the
+// lift-off model, while the linear model pulls them down onto the road with over 900 lb.
+TEST(TractorLiftoff, TwiceTheBumpLiftsTwoRearWheels) {
+  const std::string model = std::string(EOMC_SOURCE_DIR) + "/models/tractor_liftoff.toml";
+  const std::string scenario = std::string(EOMC_SOURCE_DIR) + "/models/tractor_liftoff/bump.toml";
+  auto max_of = [](const CaseRun& r, const std::string& column) {
+    size_t j = static_cast<size_t>(std::find(r.columns.begin(), r.columns.end(), column) - r.columns.begin()) + 1;
+    double m = -1e300;
+    for (const auto& row : r.rows) m = std::max(m, row[j]);
+    return m;
+  };
+  std::ostringstream err;
+  SimulateRequest req;
+  req.model_path = model;
+  req.scenario_path = scenario;
+  req.only_case = "h2";
+  auto nl = run_scenario(req, err);
+  req.only_case = "h2_linear";
+  auto lin = run_scenario(req, err);
+  std::set<std::string> lifted;
+  for (const auto& l : nl[0].loss_intervals) lifted.insert(nl[0].event_names[static_cast<size_t>(l.event)]);
+  EXPECT_EQ(lifted, (std::set<std::string>{"K43 contact", "K73 contact"}));
+  for (const char* tyre : {"K43", "K73"}) {
+    EXPECT_LE(max_of(nl[0], tyre), 1e-9) << tyre;
+    EXPECT_GT(max_of(lin[0], tyre), 900.0) << tyre;
+  }
 }
 
 }  // namespace

@@ -346,8 +346,8 @@ int simulate_command(const SimulateRequest& req, std::ostream& out, std::ostream
     if (!lifted) out << "  every contact held\n";
     long unlocated = std::count_if(run.events.begin(), run.events.end(), [](const rt::ContactEvent& e) { return !e.located; });
     if (unlocated > 0)
-      out << fmt::format("  {} events stepped across by the fixed-step method (times are the crossing steps' ends; dopri5 or cvode "
-                         "locate them)\n", unlocated);
+      out << fmt::format("  {} events not located but stepped across (their times are the crossing steps' ends, in {}_events.csv; "
+                         "dopri5 and cvode locate the others)\n", unlocated, run.name);
   }
   if (stresses) out << stress_summary_text(runs.front().stress_unit, runs.front().peak_stresses, (dir / "stresses.json").string());
   if (!sc.plot.empty()) out << "plot: " << (dir / "plot.svg").string() << "\n";

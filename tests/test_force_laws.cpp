@@ -288,6 +288,15 @@ TEST(ForceLaws, ExtendsOverridesAParameterAndAmends) {
   EXPECT_TRUE(found);
   Derivation d = derive_model(m);
   EXPECT_NEAR(d.nonlinear->statics.q[1], -290 * 9.81 / 200000, 1e-14);
+  // A device is not a model file: refused before reading (it would never end).
+  testing::write_file(dir / "dev.toml", "[model]\nextends = \"/dev/zero\"\nname = \"d\"\n");
+  try {
+    load_model((dir / "dev.toml").string());
+    FAIL() << "/dev/zero was read";
+  } catch (const ModelError& e) {
+    EXPECT_NE(e.diagnostic().find("dev.toml:2:11: error: '/dev/zero' that this model extends is not a model file"), std::string::npos)
+        << e.diagnostic();
+  }
   // A cycle of extensions is refused, not followed.
   testing::write_file(dir / "a.toml", "[model]\nextends = \"b.toml\"\nname = \"a\"\n");
   testing::write_file(dir / "b.toml", "[model]\nextends = \"a.toml\"\nname = \"b\"\n");

@@ -103,6 +103,13 @@ void ModelBuilder::extend(const std::string& base_text, const SourceLoc& at) {
   fs::path base = fs::path(m_.file).parent_path() / base_text;
   if (depth_ >= max_extends_depth)
     r_.fail(at, fmt::format("'extends' nests more than {} files deep (a cycle?)", max_extends_depth));
+  // A model file may name any path: only a regular file of a model's size is read (never a
+  // device or a pipe that would not end).
+  std::error_code ec;
+  if (!fs::is_regular_file(base, ec))
+    r_.fail(at, fmt::format("'{}' that this model extends is not a model file (no such regular file)", base.string()));
+  if (fs::file_size(base, ec) > max_model_file_bytes)
+    r_.fail(at, fmt::format("'{}' that this model extends is larger than {} bytes", base.string(), max_model_file_bytes));
   std::optional<std::string> text = read_whole_file(base.string());
   if (!text) r_.fail(at, fmt::format("cannot open the model file '{}' that this one extends", base.string()));
   toml::table doc = parse_toml_document(*text, base.string());

@@ -227,11 +227,24 @@ std::vector<CaseRun> run_scenario(const SimulateRequest& req, const Model& base,
       }
       for (auto& col : stresses->columns()) run.columns.push_back(std::move(col));
     }
+    // The fixed-step methods record every step for the plot; the CSV keeps every
+    // output_every-th as before (the same steps: recording does not change the stepping).
+    const bool every_step = o.method != rt::Method::dopri5;
+    const int keep_every = o.output_every;
+    if (every_step) o.output_every = 1;
     run.result = rt::simulate(p, o);
     if (req.progress) err << "\n";
     if (run.result.status != rt::StepStatus::ok)
       throw ModelError({sc.file, c.loc.line, c.loc.column}, fmt::format("case '{}': {}", c.name, run.result.message), 6);
-    for (const auto& smp : run.result.samples) {
+    if (every_step) run.coordinates = s.coordinates;
+    for (size_t i = 0; i < run.result.samples.size(); ++i) {
+      const auto& smp = run.result.samples[i];
+      if (every_step) {
+        std::vector<double> step{smp.t};
+        step.insert(step.end(), smp.x.data(), smp.x.data() + n);
+        run.trace.push_back(std::move(step));
+        if (i % static_cast<size_t>(keep_every) != 0 && i + 1 != run.result.samples.size()) continue;
+      }
       std::vector<double> row{smp.t};
       Eigen::VectorXd w(2 * n + m);
       w << smp.x, smp.u;
@@ -310,9 +323,10 @@ int simulate_command(const SimulateRequest& req, std::ostream& out, std::ostream
           throw ModelError({sc.file, sc.loc.line, sc.loc.column}, fmt::format("plot '{}' is not among the outputs", coord));
         size_t j = static_cast<size_t>(col - run.columns.begin()) + 1;
         rt::Series series{run.name, {}, {}, dashes[k % 4]};
-        // A nonlinear run draws every integration step, not the output samples.
+        // Every integration step where the run kept them (nonlinear and fixed-step runs), not
+        // only the output samples: a smooth response shows no kinks between them.
         auto tc = std::find(run.coordinates.begin(), run.coordinates.end(), coord);
-        const bool steps = run.nonlinear && tc != run.coordinates.end();
+        const bool steps = !run.trace.empty() && tc != run.coordinates.end();
         const size_t jt = static_cast<size_t>(tc - run.coordinates.begin()) + 1;
         for (const auto& row : steps ? run.trace : run.rows) {
           series.x.push_back(row[0]);

@@ -37,12 +37,13 @@ struct CaseRun {
   rt::SimulationResult result;
   std::vector<std::string> columns;        // output names
   std::vector<std::vector<double>> rows;   // t then the outputs, per sample
-  // A nonlinear run (a model with force laws): the coordinates as deviations from the static
-  // equilibrium at every integration step (what the plots draw), the switching functions'
-  // events and each contact's loss intervals.
-  bool nonlinear = false;
+  // The coordinates at every integration step (what the plots draw; nonlinear runs and the
+  // fixed-step methods), as deviations from the static equilibrium.
   std::vector<std::string> coordinates;            // of the trace
   std::vector<std::vector<double>> trace;          // t then every coordinate, per step
+  // A nonlinear run (a model with force laws): the switching functions' events and each
+  // contact's loss intervals.
+  bool nonlinear = false;
   std::vector<std::string> event_names;
   std::vector<rt::ContactEvent> events;
   std::vector<rt::LossInterval> loss_intervals;

@@ -3,7 +3,7 @@
 
 namespace eomc {
 
-SystemColumns::SystemColumns(const SymbolTable& s, LinearSystem& sys) : sys_(sys) {
+SystemColumns::SystemColumns(const SymbolTable& s, LinearSystem& sys) {
   block(s.accelerations(), sys.M, 1);
   block(s.rates(), sys.C, 1);
   block(s.coordinates(), sys.K, 1);

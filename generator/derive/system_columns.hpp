@@ -37,7 +37,6 @@ class SystemColumns {
   };
   void block(const std::vector<GiNaC::symbol>& symbols, GiNaC::matrix& m, int sign);
 
-  LinearSystem& sys_;
   std::vector<GiNaC::symbol> symbols_;
   std::vector<Column> columns_;  // parallel to symbols_
   SymbolIndex index_{{}};

@@ -87,7 +87,7 @@ void ModelBuilder::read_law_keys(const toml::table& t, Spring& s, const std::str
 // [[amend]] element = "K13", law = {...}, switched_by = "K13": laws for a base model's springs.
 void ModelBuilder::read_amendments() {
   const toml::array* a = array_of_tables("amend");
-  if (!a) return;
+  if (!a || a->empty()) return;
   if (m_.extends.empty()) r_.fail(r_.loc(*a->get(0)), "[[amend]] changes the elements of a base model: give [model] extends");
   for (const toml::node& n : *a) {
     const auto& t = *n.as_table();

@@ -33,6 +33,48 @@ std::string fnv1a64(const std::string& bytes) {
   return fmt::format("{:016x}", h);
 }
 
+// Any text as a C++ string literal: everything but safe characters as octal escapes.
+std::string emitted_string_literal(const std::string& s) {
+  std::string out = "\"";
+  for (unsigned char c : s) {
+    if (std::isalnum(c) || std::string(" .,:;()[]_+-=/^*'").find(static_cast<char>(c)) != std::string::npos) out += static_cast<char>(c);
+    else out += fmt::format("\\{:03o}", c);
+  }
+  return out + "\"";
+}
+
+namespace {
+
+const char* op_name(rt::Op op) {
+  switch (op) {
+    case rt::Op::constant: return "constant";
+    case rt::Op::time: return "time";
+    case rt::Op::variable: return "variable";
+    case rt::Op::add: return "add";
+    case rt::Op::mul: return "mul";
+    case rt::Op::pow: return "pow";
+    case rt::Op::sin: return "sin";
+    case rt::Op::cos: return "cos";
+    case rt::Op::tan: return "tan";
+    case rt::Op::exp: return "exp";
+    case rt::Op::log: return "log";
+    case rt::Op::sqrt: return "sqrt";
+    case rt::Op::sinh: return "sinh";
+    case rt::Op::cosh: return "cosh";
+    case rt::Op::tanh: return "tanh";
+    case rt::Op::abs: return "abs";
+    case rt::Op::bessel_i0: return "bessel_i0";
+    case rt::Op::bessel_i1: return "bessel_i1";
+  }
+  internal_bug("emitter: unknown instruction");
+}
+
+}  // namespace
+
+std::string emitted_instruction(const rt::Instruction& ins) {
+  return fmt::format("{{Op::{}, {:.17g}, {}}}", op_name(ins.op), ins.value, ins.arity);
+}
+
 namespace {
 
 using GiNaC::ex;
@@ -44,15 +86,6 @@ void require_identifier(const std::string& s, const std::string& what, const Sou
     throw ModelError(loc, fmt::format("{} '{}' is not a plain identifier; eomc refuses to emit it", what, s));
 }
 
-// Any text as a C++ string literal: everything but safe characters as octal escapes.
-std::string literal(const std::string& s) {
-  std::string out = "\"";
-  for (unsigned char c : s) {
-    if (std::isalnum(c) || std::string(" .,:;()[]_+-=/^*'").find(static_cast<char>(c)) != std::string::npos) out += static_cast<char>(c);
-    else out += fmt::format("\\{:03o}", c);
-  }
-  return out + "\"";
-}
 
 // Structural nonzeros of a numeric-valued matrix function: nonzero at the model's values or at
 // a random rational point (an entry zero at both is structurally zero with probability 1).
@@ -206,14 +239,14 @@ std::string emit_header(const EmitPlan& plan, const Derivation& d) {
   h += fmt::format("namespace eomc::generated::{} {{\n\n", plan.ns);
   h += "// Every plain parameter with the model's default; derived ones follow from these in the setup.\nstruct Params {\n";
   for (const auto& p : m.parameters)
-    h += fmt::format("  double P_{} = {};  // {}\n", p.name, p.exact_value, literal(p.unit.empty() ? p.description : p.unit + ": " + p.description));
+    h += fmt::format("  double P_{} = {};  // {}\n", p.name, p.exact_value, emitted_string_literal(p.unit.empty() ? p.description : p.unit + ": " + p.description));
   h += "};\n\n";
   h += "class System final : public eomc::rt::GeneratedModel {\n public:\n";
   h += fmt::format("  static constexpr int kCoordinates = {}, kStates = {}, kRoadInputs = {}, kLoads = {}, kInputs = {}, kOutputs = {};\n",
                    plan.n, plan.n2, plan.ny, plan.nf, plan.nu, plan.n_out);
   auto name_array = [&](const char* id, const std::vector<std::string>& v) {
     std::string out = fmt::format("  static constexpr std::array<const char*, {}> {} = {{", v.size(), id);
-    for (size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + literal(v[i]);
+    for (size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + emitted_string_literal(v[i]);
     return out + "};\n";
   };
   std::vector<std::string> input_names;
@@ -226,7 +259,7 @@ std::string emit_header(const EmitPlan& plan, const Derivation& d) {
   h += "\n  explicit System(const Params& p = Params{});\n";
   h += "  // Recomputes the constant matrices after a change of params().\n  void update();\n";
   h += "  Params& params() { return params_; }\n  const Params& params() const { return params_; }\n\n";
-  h += "  const char* model_name() const override { return " + literal(plan.ns) + "; }\n";
+  h += "  const char* model_name() const override { return " + emitted_string_literal(plan.ns) + "; }\n";
   h += "  int n_coordinates() const override { return kCoordinates; }\n  int n_inputs() const override { return kInputs; }\n";
   h += "  int n_outputs() const override { return kOutputs; }\n";
   h += "  const char* coordinate_name(int i) const override { return kCoordinateNames[static_cast<size_t>(i)]; }\n";
@@ -290,29 +323,6 @@ SetupTables setup_tables(const Derivation& d) {
   return tables;
 }
 
-const char* op_name(rt::Op op) {
-  switch (op) {
-    case rt::Op::constant: return "constant";
-    case rt::Op::time: return "time";
-    case rt::Op::variable: return "variable";
-    case rt::Op::add: return "add";
-    case rt::Op::mul: return "mul";
-    case rt::Op::pow: return "pow";
-    case rt::Op::sin: return "sin";
-    case rt::Op::cos: return "cos";
-    case rt::Op::tan: return "tan";
-    case rt::Op::exp: return "exp";
-    case rt::Op::log: return "log";
-    case rt::Op::sqrt: return "sqrt";
-    case rt::Op::sinh: return "sinh";
-    case rt::Op::cosh: return "cosh";
-    case rt::Op::tanh: return "tanh";
-    case rt::Op::abs: return "abs";
-    case rt::Op::bessel_i0: return "bessel_i0";
-    case rt::Op::bessel_i1: return "bessel_i1";
-  }
-  internal_bug("emitter: unknown instruction");
-}
 
 // The tables as constant data of the emitted source, and the positions of G's and the output
 // matrix's structural nonzeros.
@@ -325,7 +335,7 @@ std::string emit_tables(const EmitPlan& plan, const SetupTables& tables) {
     c += " ";
     for (size_t j = i; j < std::min(i + 4, tables.code.size()); ++j) {
       const rt::Instruction& ins = tables.code[j];
-      c += fmt::format(" {{Op::{}, {:.17g}, {}}},", op_name(ins.op), ins.value, ins.arity);
+      c += " " + emitted_instruction(ins) + ",";
     }
     c += "\n";
   }
@@ -474,7 +484,7 @@ std::string emit_set_parameter(const Model& m) {
   std::string c;
   c += "bool System::set_parameter(std::string_view name, double value) {\n";
   for (const auto& p : m.parameters)
-    c += fmt::format("  if (name == {}) {{\n    params_.P_{} = value;\n    update();\n    return true;\n  }}\n", literal(p.name), p.name);
+    c += fmt::format("  if (name == {}) {{\n    params_.P_{} = value;\n    update();\n    return true;\n  }}\n", emitted_string_literal(p.name), p.name);
   c += "  return false;\n}\n\n";
   return c;
 }

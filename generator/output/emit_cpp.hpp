@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "derive/pipeline.hpp"
+#include "eomc/expression_program.hpp"
 
 namespace eomc {
 
@@ -22,6 +23,12 @@ std::vector<EmittedFile> emit_model(const Derivation& d, const std::string& bann
 // Writes files into `dir` (created if needed) through temporaries and renames, skipping files
 // whose content is unchanged (so that build systems see no change). Returns how many changed.
 int write_if_changed(const std::string& dir, const std::vector<EmittedFile>& files);
+
+// Pieces every emitter writes alike: any text as a C++ string literal (everything but safe
+// characters octal-escaped), and a program instruction as "{Op::name, value, arity}" (emitted
+// code says `using eomc::rt::Op;`).
+std::string emitted_string_literal(const std::string& s);
+std::string emitted_instruction(const rt::Instruction& ins);
 
 // FNV-1a 64-bit hash, as 16 hex digits.
 std::string fnv1a64(const std::string& bytes);

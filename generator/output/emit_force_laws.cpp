@@ -16,30 +16,6 @@ namespace eomc {
 
 namespace {
 
-const char* op_name(rt::Op op) {
-  switch (op) {
-    case rt::Op::constant: return "constant";
-    case rt::Op::time: return "time";
-    case rt::Op::variable: return "variable";
-    case rt::Op::add: return "add";
-    case rt::Op::mul: return "mul";
-    case rt::Op::pow: return "pow";
-    case rt::Op::sin: return "sin";
-    case rt::Op::cos: return "cos";
-    case rt::Op::tan: return "tan";
-    case rt::Op::exp: return "exp";
-    case rt::Op::log: return "log";
-    case rt::Op::sqrt: return "sqrt";
-    case rt::Op::sinh: return "sinh";
-    case rt::Op::cosh: return "cosh";
-    case rt::Op::tanh: return "tanh";
-    case rt::Op::abs: return "abs";
-    case rt::Op::bessel_i0: return "bessel_i0";
-    case rt::Op::bessel_i1: return "bessel_i1";
-  }
-  internal_bug("unknown program operation");
-}
-
 const char* kind_name(rt::ForceLaw::Kind k) {
   switch (k) {
     case rt::ForceLaw::Kind::linear: return "linear";
@@ -52,19 +28,11 @@ const char* kind_name(rt::ForceLaw::Kind k) {
   internal_bug("unknown law kind");
 }
 
-std::string literal(const std::string& s) {
-  std::string out = "\"";
-  for (char ch : s) {
-    if (ch == '"' || ch == '\\') out += '\\';
-    out += ch;
-  }
-  return out + "\"";
-}
 
 std::string program(const rt::ExpressionProgram& p) {
   std::string out = "P({";
   for (size_t i = 0; i < p.code.size(); ++i)
-    out += fmt::format("{}{{Op::{}, {:.17g}, {}}}", i ? ", " : "", op_name(p.code[i].op), p.code[i].value, p.code[i].arity);
+    out += (i ? ", " : "") + emitted_instruction(p.code[i]);
   return out + fmt::format("}}, {})", p.max_depth);
 }
 
@@ -142,9 +110,9 @@ extern "C" eomc::rt::NonlinearModel* eomc_create_nonlinear_{0}();
        "  eomc::rt::ExpressionProgram p;\n  p.code = std::move(code);\n  p.max_depth = depth;\n  return p;\n}\n\n";
   t += "std::shared_ptr<const eomc::rt::NonlinearProgram> build() {\n  auto np = std::make_shared<eomc::rt::NonlinearProgram>();\n";
   t += "  eomc::rt::ModelProgram& linear = np->linear;\n";
-  t += fmt::format("  linear.name = {};\n", literal(np.linear.name));
+  t += fmt::format("  linear.name = {};\n", emitted_string_literal(np.linear.name));
   for (size_t i = 0; i < np.linear.parameters.size(); ++i)
-    t += fmt::format("  linear.parameters.push_back({});\n  linear.defaults.push_back({:.17g});\n", literal(np.linear.parameters[i]),
+    t += fmt::format("  linear.parameters.push_back({});\n  linear.defaults.push_back({:.17g});\n", emitted_string_literal(np.linear.parameters[i]),
                      np.linear.defaults[i]);
   for (const auto& dp : np.linear.derived) t += fmt::format("  linear.derived.push_back({});\n", program(dp));
   for (int i : np.linear.dynamic) t += fmt::format("  linear.dynamic.push_back({});\n", i);
@@ -152,7 +120,7 @@ extern "C" eomc::rt::NonlinearModel* eomc_create_nonlinear_{0}();
   t += fmt::format("  np->n_inputs = {};\n  np->gravity = {};\n", np.n_inputs, np.gravity ? "true" : "false");
   for (const auto& l : np.laws) {
     t += "  {\n    eomc::rt::LawProgram l;\n";
-    t += fmt::format("    l.name = {};\n    l.kind = eomc::rt::ForceLaw::Kind::{};\n", literal(l.name), kind_name(l.kind));
+    t += fmt::format("    l.name = {};\n    l.kind = eomc::rt::ForceLaw::Kind::{};\n", emitted_string_literal(l.name), kind_name(l.kind));
     t += fmt::format("    l.compression_side = {};\n    l.tension_side = {};\n    l.switched_by = {};\n", l.compression_side ? "true" : "false",
                      l.tension_side ? "true" : "false", l.switched_by);
     for (auto [name, prog] : {std::pair{"k", &l.k}, std::pair{"c", &l.c}, std::pair{"clearance", &l.clearance}, std::pair{"bound", &l.bound},

@@ -48,12 +48,17 @@ LawValue evaluate_law(const ForceLaw& law, double e, double edot, std::vector<do
   return v;
 }
 
-int law_switching_count(const ForceLaw& law) {
+std::vector<const char*> law_switching_names(const ForceLaw& law) {
   switch (law.kind) {
-    case ForceLaw::Kind::contact: return 1;
-    case ForceLaw::Kind::gap: return (law.tension_side ? 1 : 0) + (law.compression_side ? 1 : 0);
-    case ForceLaw::Kind::asymmetric_damping: return 1;
-    default: return 0;
+    case ForceLaw::Kind::contact: return {"contact"};
+    case ForceLaw::Kind::gap: {
+      std::vector<const char*> names;
+      if (law.tension_side) names.push_back("tension stop");
+      if (law.compression_side) names.push_back("compression stop");
+      return names;
+    }
+    case ForceLaw::Kind::asymmetric_damping: return {"rate"};
+    default: return {};
   }
 }
 

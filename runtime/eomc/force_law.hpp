@@ -35,7 +35,8 @@ LawValue evaluate_law(const ForceLaw& law, double e, double edot, std::vector<do
 // penetration -e, a gap's engagement e - clearance (tension side) and -e - clearance
 // (compression side), asymmetric damping's rate e'. Returns how many it wrote (at most 2).
 int law_switching_functions(const ForceLaw& law, double e, double edot, double* g);
-int law_switching_count(const ForceLaw& law);
+// Their names, in the same order: "contact", "tension stop" and "compression stop", "rate".
+std::vector<const char*> law_switching_names(const ForceLaw& law);
 
 // Whether a contact law touches at (e): penetration >= 0.
 inline bool in_contact(double e) { return -e >= 0; }

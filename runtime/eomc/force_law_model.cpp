@@ -27,22 +27,13 @@ void ForceLawModel::name_everything() {
   for (int i = 0; i < n_; ++i) state_names_.push_back(linear_->coordinate_name(i));
   for (int i = 0; i < n_; ++i) state_names_.push_back(std::string(linear_->coordinate_name(i)) + "_dot");
   for (int i = 0; i < linear_->n_outputs(); ++i) output_names_.push_back(linear_->output_name(i));
-  for (size_t k = 0; k < program_->laws.size(); ++k) {
-    const LawProgram& l = program_->laws[k];
+  for (const LawProgram& l : program_->laws) {
     output_names_.push_back(l.name + ".tension");
-    auto event = [&](const char* what) {
-      event_names_.push_back(l.name + " " + what);
-      event_law_.push_back(static_cast<int>(k));
-    };
-    switch (l.kind) {
-      case ForceLaw::Kind::contact: event("contact"); break;
-      case ForceLaw::Kind::gap:
-        if (l.tension_side) event("tension stop");
-        if (l.compression_side) event("compression stop");
-        break;
-      case ForceLaw::Kind::asymmetric_damping: event("rate"); break;
-      default: break;
-    }
+    ForceLaw law;
+    law.kind = l.kind;
+    law.compression_side = l.compression_side;
+    law.tension_side = l.tension_side;
+    for (const char* what : law_switching_names(law)) event_names_.push_back(l.name + " " + what);
   }
 }
 

@@ -84,7 +84,6 @@ class ForceLawModel : public NonlinearModel {
   Eigen::MatrixXd G_, H_;  // over the dynamic coordinates and the road inputs
   mutable std::vector<double> variables_;  // the model's variables and e, e_dot (expression laws)
   std::vector<std::string> state_names_, output_names_, event_names_;
-  std::vector<int> event_law_;  // the law of each switching function
 };
 
 // The static equilibrium of a nonlinear model at inputs u (held constant): x with x' = 0, by

@@ -243,40 +243,24 @@ std::vector<LawTangent> law_tangents(const std::vector<NonlinearElement>& elemen
 
 namespace {
 
-// Adds b * T_dev to the columns of a matrix over [q; q'; y; y'] (blocks at the given offsets),
-// with T_dev = k e + c e', e = g q + h y.
-struct Columns {
-  GiNaC::matrix* q;
-  unsigned q0;
-  GiNaC::matrix* v;
-  unsigned v0;
-  GiNaC::matrix* y;
-  unsigned y0;
-  GiNaC::matrix* ydot;
-  unsigned ydot0;
-  int sign;  // +1 when the matrix is on the side of b, -1 when across the equals sign
-};
-
-void fold_column(const GiNaC::matrix& from, unsigned column, const Columns& to, const SymbolTable& sym, const NonlinearElement& el,
-                 const LawTangent& t) {
-  for (unsigned r = 0; r < from.rows(); ++r) {
-    ex b = from(r, column);
-    if (b.is_zero()) continue;
-    for (size_t i = 0; i < sym.n_coordinates(); ++i) {
-      ex g = linear_coefficient(el.elongation, sym.x(i));
-      if (g.is_zero()) continue;
-      auto j = static_cast<unsigned>(i);
-      (*to.q)(r, to.q0 + j) = ((*to.q)(r, to.q0 + j) + to.sign * b * t.k * g).expand();
-      (*to.v)(r, to.v0 + j) = ((*to.v)(r, to.v0 + j) + to.sign * b * t.c * g).expand();
-    }
-    for (size_t l = 0; l < sym.road().size(); ++l) {
-      ex h = linear_coefficient(el.elongation, sym.road()[l]);
-      if (h.is_zero()) continue;
-      auto j = static_cast<unsigned>(l);
-      (*to.y)(r, to.y0 + j) = ((*to.y)(r, to.y0 + j) + b * t.k * h).expand();
-      (*to.ydot)(r, to.ydot0 + j) = ((*to.ydot)(r, to.ydot0 + j) + b * t.c * h).expand();
-    }
+// A tangent's deviation T_dev = k e + c e', e = g q + h y, as a linear form over
+// w = [q; q'; y; y']: (index into w, coefficient) for each term.
+std::vector<std::pair<unsigned, ex>> tangent_form(const SymbolTable& sym, const NonlinearElement& el, const LawTangent& t) {
+  const auto n = static_cast<unsigned>(sym.n_coordinates()), ny = static_cast<unsigned>(sym.road().size());
+  std::vector<std::pair<unsigned, ex>> form;
+  for (unsigned i = 0; i < n; ++i) {
+    const ex g = linear_coefficient(el.elongation, sym.x(i));
+    if (g.is_zero()) continue;
+    form.push_back({i, t.k * g});
+    form.push_back({n + i, t.c * g});
   }
+  for (unsigned l = 0; l < ny; ++l) {
+    const ex h = linear_coefficient(el.elongation, sym.road()[l]);
+    if (h.is_zero()) continue;
+    form.push_back({2 * n + l, t.k * h});
+    form.push_back({2 * n + ny + l, t.c * h});
+  }
+  return form;
 }
 
 GiNaC::matrix first_columns(const GiNaC::matrix& m, unsigned cols) {
@@ -291,10 +275,20 @@ GiNaC::matrix first_columns(const GiNaC::matrix& m, unsigned cols) {
 LinearSystem linearize(const LinearSystem& routes, const SymbolTable& sym, const std::vector<NonlinearElement>& elements,
                        const std::vector<LawTangent>& tangents) {
   LinearSystem s = routes;
-  // M q'' + C q' + K q = ... + b T: the tangent's q and q' terms cross to the left.
-  for (size_t k = 0; k < elements.size(); ++k)
-    fold_column(routes.B_load, static_cast<unsigned>(elements[k].column), Columns{&s.K, 0, &s.C, 0, &s.B_road, 0, &s.B_road_rate, 0, -1}, sym,
-                elements[k], tangents[k]);
+  // M q'' + C q' + K q = B_y y + B_ydot y' + ... + b T: the tangent's q and q' terms cross to the left.
+  const auto n = static_cast<unsigned>(sym.n_coordinates()), ny = static_cast<unsigned>(sym.road().size());
+  for (size_t k = 0; k < elements.size(); ++k) {
+    const auto form = tangent_form(sym, elements[k], tangents[k]);
+    const auto col = static_cast<unsigned>(elements[k].column);
+    for (unsigned r = 0; r < routes.B_load.rows(); ++r) {
+      const ex b = routes.B_load(r, col);
+      if (b.is_zero()) continue;
+      for (const auto& [w, coefficient] : form) {
+        ex& entry = w < n ? s.K(r, w) : w < 2 * n ? s.C(r, w - n) : w < 2 * n + ny ? s.B_road(r, w - 2 * n) : s.B_road_rate(r, w - 2 * n - ny);
+        entry = (entry + (w < 2 * n ? -1 : 1) * b * coefficient).expand();
+      }
+    }
+  }
   const auto nf = static_cast<unsigned>(sym.n_load_inputs());
   s.B_load = first_columns(routes.B_load, nf);
   s.load_inputs.resize(nf);
@@ -317,24 +311,12 @@ InteractionSystem linearize(const InteractionSystem& sys, const SymbolTable& sym
     for (const auto& [c, v] : sys.H.row(r))
       if (c < kept) s.H.add(r, c, v);
   for (size_t k = 0; k < elements.size(); ++k) {
-    const NonlinearElement& el = elements[k];
-    const LawTangent& t = tangents[k];
-    const unsigned col = loads0 + static_cast<unsigned>(el.column);
+    const auto form = tangent_form(sym, elements[k], tangents[k]);
+    const unsigned col = loads0 + static_cast<unsigned>(elements[k].column);
     for (unsigned r = 0; r < sys.H.rows(); ++r) {
       const ex b = sys.H(r, col);
       if (b.is_zero()) continue;
-      for (size_t i = 0; i < sym.n_coordinates(); ++i) {
-        const ex g = linear_coefficient(el.elongation, sym.x(i));
-        if (g.is_zero()) continue;
-        s.H.add(r, static_cast<unsigned>(i), (b * t.k * g).expand());
-        s.H.add(r, n + static_cast<unsigned>(i), (b * t.c * g).expand());
-      }
-      for (size_t l = 0; l < sym.road().size(); ++l) {
-        const ex h = linear_coefficient(el.elongation, sym.road()[l]);
-        if (h.is_zero()) continue;
-        s.H.add(r, 2 * n + static_cast<unsigned>(l), (b * t.k * h).expand());
-        s.H.add(r, 2 * n + ny + static_cast<unsigned>(l), (b * t.c * h).expand());
-      }
+      for (const auto& [w, coefficient] : form) s.H.add(r, w, (b * coefficient).expand());
     }
   }
   return s;

@@ -8,17 +8,15 @@
 #include "eomc/force_law_model.hpp"
 #include "eomc/nonlinear_simulation.hpp"
 #include "model/model_error.hpp"
-#include "output/model_program.hpp"
 
 namespace eomc {
 
 CaseRun run_nonlinear_case(const SimulateRequest& req, const Scenario& sc, const ScenarioCase& c, const Derivation& d,
                            std::shared_ptr<const rt::RoadSynthesis> road, const rt::NonlinearModel* compiled) {
-  auto program = std::make_shared<const rt::NonlinearProgram>(compile_nonlinear_program(d));
-  rt::ForceLawModel interpreted(program);
-  const Eigen::VectorXd xs = static_state_of(d, interpreted);
-  const rt::NonlinearModel& model = compiled ? *compiled : interpreted;
-  const int nz = interpreted.linear_part().n_outputs();
+  const Equilibrium eq = equilibrium_of(d);
+  const Eigen::VectorXd& xs = eq.x;
+  const rt::NonlinearModel& model = compiled ? *compiled : *eq.model;
+  const int nz = eq.model->linear_part().n_outputs();
   const std::vector<std::string>& coords = d.solved.coordinates;
   const auto n = static_cast<Eigen::Index>(coords.size());
 

@@ -21,7 +21,6 @@
 #include "eomc/svg_plot.hpp"
 #include "model/load_model.hpp"
 #include "model/model_error.hpp"
-#include "output/model_program.hpp"
 #include "output/output_files.hpp"
 
 namespace eomc {
@@ -198,13 +197,10 @@ std::vector<CaseRun> run_scenario(const SimulateRequest& req, const Model& base,
     std::vector<std::string> total_names;  // a model under gravity: its interactions in total
     Eigen::VectorXd z_static;
     if (d.nonlinear) {
-      auto program = std::make_shared<const rt::NonlinearProgram>(compile_nonlinear_program(d));
-      rt::ForceLawModel model(program);
-      Eigen::VectorXd xs = static_state_of(d, model);
-      std::vector<double> u(static_cast<size_t>(model.n_inputs()), 0.0);
+      const Equilibrium eq = equilibrium_of(d);
+      const rt::ForceLawModel& model = *eq.model;
+      const std::vector<double>& z = eq.outputs;
       z_static.resize(model.linear_part().n_outputs());
-      std::vector<double> z(static_cast<size_t>(model.n_outputs()));
-      model.outputs(0, xs.data(), u.data(), z.data());
       for (int j = 0; j < model.linear_part().n_outputs(); ++j) {
         z_static(j) = z[static_cast<size_t>(j)];
         total_names.push_back(model.output_name(j));

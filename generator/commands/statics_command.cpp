@@ -31,6 +31,16 @@ Eigen::VectorXd static_state_of(const Derivation& d, const rt::ForceLawModel& mo
   return refined;
 }
 
+Equilibrium equilibrium_of(const Derivation& d) {
+  Equilibrium e;
+  e.model = std::make_unique<rt::ForceLawModel>(std::make_shared<const rt::NonlinearProgram>(compile_nonlinear_program(d)));
+  e.x = static_state_of(d, *e.model);
+  std::vector<double> u(static_cast<size_t>(e.model->n_inputs()), 0.0);
+  e.outputs.resize(static_cast<size_t>(e.model->n_outputs()));
+  e.model->outputs(0, e.x.data(), u.data(), e.outputs.data());
+  return e;
+}
+
 namespace {
 
 struct Row {
@@ -39,12 +49,12 @@ struct Row {
   std::string note;
 };
 
-std::vector<Row> statics_rows(const Derivation& d, const rt::ForceLawModel& model, const Eigen::VectorXd& x) {
+std::vector<Row> statics_rows(const Derivation& d, const Equilibrium& eq) {
   std::vector<Row> rows;
+  const rt::ForceLawModel& model = *eq.model;
+  const std::vector<double>& out = eq.outputs;
   const int n = model.n_states() / 2;
-  for (int i = 0; i < n; ++i) rows.push_back({"coordinate", model.state_name(i), x(i), "static deflection from the unstressed reference"});
-  std::vector<double> u(static_cast<size_t>(model.n_inputs()), 0.0), out(static_cast<size_t>(model.n_outputs()));
-  model.outputs(0, x.data(), u.data(), out.data());
+  for (int i = 0; i < n; ++i) rows.push_back({"coordinate", model.state_name(i), eq.x(i), "static deflection from the unstressed reference"});
   const int nz = model.linear_part().n_outputs();
   for (int k = 0; k < nz; ++k) {
     std::string name = model.output_name(k);
@@ -105,10 +115,7 @@ int run_statics(const StaticsRequest& req, std::ostream& out, std::ostream& err)
     err << "eomc: note: " << req.model_path << " has no gravity and no force laws: its equilibrium is the reference, with no static forces\n";
     return 0;
   }
-  auto program = std::make_shared<const rt::NonlinearProgram>(compile_nonlinear_program(d));
-  rt::ForceLawModel model(program);
-  Eigen::VectorXd x = static_state_of(d, model);
-  std::vector<Row> rows = statics_rows(d, model, x);
+  std::vector<Row> rows = statics_rows(d, equilibrium_of(d));
   std::string text = req.format == "csv" ? as_csv(rows) : req.format == "json" ? as_json(d, rows) : as_table(d, rows);
   if (req.output.empty()) out << text;
   else write_file_atomically(req.output, text);

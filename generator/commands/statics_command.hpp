@@ -4,8 +4,10 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include <ginac/ginac.h>
 
@@ -24,6 +26,15 @@ struct StaticsRequest {
 // runtime's Newton iteration (rt::static_state) from the derivation's own (derive/force_laws):
 // the two must agree. Throws ModelError when there is no equilibrium.
 Eigen::VectorXd static_state_of(const Derivation& d, const rt::ForceLawModel& model);
+
+// The derivation's interpreted nonlinear model at its static equilibrium: the state, and every
+// output there (interaction forces, then the springs' tensions) with the inputs at zero.
+struct Equilibrium {
+  std::unique_ptr<rt::ForceLawModel> model;
+  Eigen::VectorXd x;
+  std::vector<double> outputs;
+};
+Equilibrium equilibrium_of(const Derivation& d);
 
 // Runs the command; returns the exit code.
 int run_statics(const StaticsRequest& request, std::ostream& out, std::ostream& err);

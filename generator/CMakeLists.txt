@@ -1,5 +1,5 @@
 # The generator: GiNaC side of eomc, one library per stage in the order of the data flow
-#   model -> derive -> check -> output -> commands
+#   model -> derive -> check -> output -> analysis -> commands
 # (runtime/ below all of them: every stage may use it). Each stage links only the stages below it, and each sees only
 # its own folder and theirs: headers are included as "stage/file.hpp" through an include view
 # per stage (a directory holding one link, to the stage's folder), so an include against the
@@ -45,26 +45,37 @@ eomc_stage(output
           model_program.cpp
   BELOW check)
 
-# The command line and the commands that use the runtime (simulate, modes, sweeps).
-eomc_stage(commands
-  SOURCES scenario.cpp compile_model.cpp simulate_command.cpp section_stresses.cpp modes_command.cpp topology_cache.cpp ranks.cpp sweep.cpp
-          study.cpp frf_command.cpp road_file.cpp psd_command.cpp statics_command.cpp nonlinear_case.cpp cli.cpp
+# What a user asks of a derived model, with no command line and no file writing: scenario and
+# road files to data, modes, frequency response, PSD and comfort, statics, simulation (linear and
+# nonlinear), section stresses, studies and sweeps (topology cache, threads and MPI ranks), and
+# compile-and-load of an emitted solver. The Python module stands on this stage too.
+eomc_stage(analysis
+  SOURCES scenario.cpp road_file.cpp compile_model.cpp ranks.cpp topology_cache.cpp section_stresses.cpp modes.cpp
+          frequency_response.cpp psd.cpp statics.cpp simulation.cpp nonlinear_case.cpp sweep.cpp study.cpp
   BELOW output
-  PUBLIC_LIBS CLI11::CLI11 ${CMAKE_DL_LIBS})
+  PUBLIC_LIBS ${CMAKE_DL_LIBS})
 if(MPI_CXX_FOUND)
-  target_link_libraries(eomc_commands PUBLIC MPI::MPI_CXX)
-  target_compile_definitions(eomc_commands PRIVATE EOMC_WITH_MPI=1)
+  target_link_libraries(eomc_analysis PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(eomc_analysis PRIVATE EOMC_WITH_MPI=1)
 endif()
 # Where compile-on-the-fly finds the runtime's and Eigen's headers.
 get_target_property(eomc_eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 list(GET eomc_eigen_include 0 eomc_eigen_include)
-target_compile_definitions(eomc_commands PRIVATE
+target_compile_definitions(eomc_analysis PRIVATE
   EOMC_RUNTIME_INCLUDE_DIR="${PROJECT_SOURCE_DIR}/runtime"
   EOMC_RUNTIME_LIBRARY="$<TARGET_FILE:eomc_runtime>"
   EOMC_INSTALL_INCLUDE_DIR="${CMAKE_INSTALL_INCLUDEDIR}"
   EOMC_INSTALL_LIB_DIR="${CMAKE_INSTALL_LIBDIR}"
   EOMC_VERSION="${PROJECT_VERSION}"
   EOMC_EIGEN_INCLUDE_DIR="${eomc_eigen_include}")
+
+# The command line: one file per subcommand (its options, then the analysis, then its files).
+eomc_stage(commands
+  SOURCES command_options.cpp print_command.cpp check_command.cpp emit_command.cpp simulate_command.cpp study_command.cpp
+          stress_report.cpp modes_command.cpp sweep_command.cpp frf_command.cpp psd_command.cpp statics_command.cpp cli.cpp
+  BELOW analysis
+  PUBLIC_LIBS CLI11::CLI11)
+target_compile_definitions(eomc_commands PRIVATE EOMC_VERSION="${PROJECT_VERSION}")
 
 # The whole generator, for the tests and benchmarks.
 add_library(eomc_generator INTERFACE)

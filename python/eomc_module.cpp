@@ -14,8 +14,8 @@
 
 #include "check/check_derivation.hpp"
 #include "check/route_check.hpp"
-#include "commands/modes_command.hpp"
-#include "commands/simulate_command.hpp"
+#include "analysis/modes.hpp"
+#include "analysis/simulation.hpp"
 #include "derive/pipeline.hpp"
 #include "derive/solve.hpp"
 #include "model/load_model.hpp"

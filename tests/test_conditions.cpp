@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 
 #include "check/check_derivation.hpp"
-#include "commands/modes_command.hpp"
+#include "analysis/modes.hpp"
 #include "test_helpers.hpp"
 
 namespace {

@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 #include <ginac/version.h>
 
-#include "commands/compile_model.hpp"
+#include "analysis/compile_model.hpp"
 #include "derive/pipeline.hpp"
 #include "derive/solve.hpp"
 #include "model/model_error.hpp"

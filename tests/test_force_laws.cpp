@@ -11,8 +11,8 @@
 #include <nlohmann/json.hpp>
 
 #include "check/check_derivation.hpp"
-#include "commands/scenario.hpp"
-#include "commands/simulate_command.hpp"
+#include "analysis/scenario.hpp"
+#include "analysis/simulation.hpp"
 #include "derive/pipeline.hpp"
 #include "derive/solve.hpp"
 #include "eomc/force_law_model.hpp"

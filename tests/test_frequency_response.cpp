@@ -12,9 +12,9 @@
 #include <unsupported/Eigen/KroneckerProduct>
 #include <nlohmann/json.hpp>
 
-#include "commands/frf_command.hpp"
-#include "commands/psd_command.hpp"
-#include "commands/simulate_command.hpp"
+#include "analysis/frequency_response.hpp"
+#include "analysis/psd.hpp"
+#include "analysis/simulation.hpp"
 #include "derive/pipeline.hpp"
 #include "derive/solve.hpp"
 #include "eomc/comfort_weighting.hpp"

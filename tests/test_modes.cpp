@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "check/check_derivation.hpp"
-#include "commands/modes_command.hpp"
+#include "analysis/modes.hpp"
 #include "derive/solve.hpp"
 #include "eomc/stability.hpp"
 #include "test_helpers.hpp"

@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "commands/compile_model.hpp"
+#include "analysis/compile_model.hpp"
 #include "derive/pipeline.hpp"
 #include "model/model_error.hpp"
 #include "output/output_files.hpp"

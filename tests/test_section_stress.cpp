@@ -11,7 +11,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "commands/section_stresses.hpp"
+#include "analysis/section_stresses.hpp"
 #include "derive/pipeline.hpp"
 #include "derive/solve.hpp"
 #include "eomc/section_stress.hpp"

@@ -16,7 +16,7 @@
 #include "model/symbols.hpp"
 
 #include "check/check_derivation.hpp"
-#include "commands/modes_command.hpp"
+#include "analysis/modes.hpp"
 #include "test_helpers.hpp"
 
 namespace {

@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "commands/simulate_command.hpp"
+#include "analysis/simulation.hpp"
 #include "model/model_error.hpp"
 #include "model/symbols.hpp"
 #include "test_helpers.hpp"
@@ -216,7 +216,7 @@ TEST(SimulateCommand, CompiledOnTheFlyEqualsTheInProcessSolver) {
 
 #include <unsupported/Eigen/MatrixFunctions>
 
-#include "commands/scenario.hpp"
+#include "analysis/scenario.hpp"
 #include "derive/pipeline.hpp"
 #include "derive/solve.hpp"
 #include "model/load_model.hpp"

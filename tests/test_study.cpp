@@ -9,8 +9,9 @@
 
 #include <fmt/format.h>
 
-#include "commands/simulate_command.hpp"
-#include "commands/study.hpp"
+#include "analysis/simulation.hpp"
+#include "analysis/study.hpp"
+#include "commands/study_command.hpp"
 #include "eomc/statistics.hpp"
 #include "model/model_error.hpp"
 #include "model/symbols.hpp"
@@ -79,11 +80,9 @@ TEST(MonteCarlo, EverySampleEqualsItsSinglePointRun) {
 TEST(MonteCarlo, SameBytesForOneAndTwoThreads) {
   auto one = scratch_dir("study_one"), two = scratch_dir("study_two");
   eomc::StudyRequest a = tractor_study(24, 1), b = tractor_study(24, 2);
-  a.simulate.output_dir = one.string();
-  b.simulate.output_dir = two.string();
   std::ostringstream out, err;
-  ASSERT_EQ(eomc::study_command(a, out, err), 0) << err.str();
-  ASSERT_EQ(eomc::study_command(b, out, err), 0) << err.str();
+  ASSERT_EQ(eomc::study_command(a, one.string(), out, err), 0) << err.str();
+  ASSERT_EQ(eomc::study_command(b, two.string(), out, err), 0) << err.str();
   for (const char* f : {"samples.csv", "summary.csv", "histogram.svg"}) EXPECT_EQ(read_file((one / f).string()), read_file((two / f).string())) << f;
   std::istringstream rows(read_file((one / "samples.csv").string()));
   std::string header;

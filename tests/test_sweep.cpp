@@ -7,8 +7,8 @@
 
 #include <fmt/format.h>
 
-#include "commands/modes_command.hpp"
-#include "commands/topology_cache.hpp"
+#include "analysis/modes.hpp"
+#include "analysis/topology_cache.hpp"
 #include "model/load_model.hpp"
 #include "model/symbols.hpp"
 #include "test_helpers.hpp"

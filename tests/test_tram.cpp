@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "check/check_derivation.hpp"
-#include "commands/modes_command.hpp"
+#include "analysis/modes.hpp"
 #include "derive/bonds.hpp"
 #include "derive/pipeline.hpp"
 #include "derive/solve.hpp"

@@ -1,17 +1,13 @@
-// The frf command: the numeric frequency model of a derivation, responses per frequency, files.
-#include "commands/frf_command.hpp"
-
-#include <algorithm>
+// eomc frf: the frequency responses of analysis/frequency_response as a table, CSV, JSON and a Bode plot.
 #include <cmath>
 #include <filesystem>
-#include <optional>
+#include <memory>
 
+#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include "check/check_derivation.hpp"
-#include "commands/scenario.hpp"
-#include "derive/solve.hpp"
-#include "eomc/modal_analysis.hpp"
+#include "analysis/frequency_response.hpp"
+#include "commands/subcommands.hpp"
 #include "eomc/svg_plot.hpp"
 #include "model/load_model.hpp"
 #include "model/model_error.hpp"
@@ -21,133 +17,6 @@
 namespace eomc {
 
 namespace {
-
-long index_of(const std::vector<std::string>& v, const std::string& s) {
-  auto it = std::find(v.begin(), v.end(), s);
-  return it == v.end() ? -1 : it - v.begin();
-}
-
-}  // namespace
-
-rt::FrequencyModel frequency_model(const Derivation& d, const std::vector<std::string>& inputs,
-                                   const std::vector<std::string>& outputs, const std::string& where_inputs,
-                                   const std::string& where_outputs) {
-  const SolvedSystem& s = d.solved;
-  const Eigen::Index n = static_cast<Eigen::Index>(s.n());
-  const Eigen::Index ny = static_cast<Eigen::Index>(s.road_inputs.size());
-  rt::FrequencyModel f = rt::zero_frequency_model(n, static_cast<Eigen::Index>(inputs.size()), static_cast<Eigen::Index>(outputs.size()));
-  f.inputs = inputs;
-  f.outputs = outputs;
-  f.M = to_eigen(s.M);
-  f.C = to_eigen(s.C);
-  f.K = to_eigen(s.K);
-  const Eigen::MatrixXd By = to_eigen(s.B_road), Bydot = to_eigen(s.B_road_rate), BF = to_eigen(s.B_load);
-  if (inputs.empty()) throw ModelError({where_inputs, 0, 0}, "no input named", exit_usage);
-  if (outputs.empty()) throw ModelError({where_outputs, 0, 0}, "no output named", exit_usage);
-  for (size_t k = 0; k < inputs.size(); ++k) {
-    const Eigen::Index c = static_cast<Eigen::Index>(k);
-    if (std::count(inputs.begin(), inputs.end(), inputs[k]) > 1)
-      throw ModelError({where_inputs, 0, 0}, fmt::format("input '{}' named twice", inputs[k]), exit_usage);
-    if (long r = index_of(s.road_inputs, inputs[k]); r >= 0) {
-      f.B0.col(c) = By.col(r);
-      f.B1.col(c) = Bydot.col(r);
-    } else if (long l = index_of(s.load_inputs, inputs[k]); l >= 0) {
-      f.B0.col(c) = BF.col(l);
-    } else if (long q = index_of(s.coordinates, inputs[k]); q >= 0) {
-      f.B0(q, c) = 1;  // a unit generalized force on the coordinate (its equation's right-hand side)
-    } else {
-      throw ModelError({where_inputs, 0, 0},
-                       fmt::format("'{}' is neither a road input, a load nor a dynamic coordinate of model '{}' (road: {}; loads: {})", inputs[k], d.model->name,
-                                   s.road_inputs.empty() ? "none" : fmt::format("{}", fmt::join(s.road_inputs, ", ")),
-                                   s.load_inputs.empty() ? "none" : fmt::format("{}", fmt::join(s.load_inputs, ", "))),
-                       exit_usage);
-    }
-  }
-  std::optional<SolvedInteractions> forces;
-  Eigen::MatrixXd Z;
-  for (size_t k = 0; k < outputs.size(); ++k) {
-    const Eigen::Index row = static_cast<Eigen::Index>(k);
-    std::string name = outputs[k];
-    int primes = 0;
-    while (!name.empty() && name.back() == '\'') name.pop_back(), ++primes;
-    if (long c = index_of(s.coordinates, name); c >= 0 && primes <= 2) {
-      (primes == 0 ? f.Ox : primes == 1 ? f.Ov : f.Oa)(row, c) = 1;
-      continue;
-    }
-    if (primes > 0)
-      throw ModelError({where_outputs, 0, 0},
-                       fmt::format("output '{}': '{}' is not a dynamic coordinate of model '{}' (' and '' mark a coordinate's velocity and "
-                                   "acceleration)", outputs[k], name, d.model->name),
-                       exit_usage);
-    if (long r = index_of(s.road_inputs, name); r >= 0) {
-      if (long in = index_of(inputs, name); in >= 0) f.D0(row, in) = 1;
-      continue;
-    }
-    if (index_of(s.condensed, name) >= 0)
-      throw ModelError({where_outputs, 0, 0}, fmt::format("output '{}' is a massless coordinate (condensed): not an output yet", name),
-                       exit_unsupported);
-    const auto& inter = d.symbols->interactions();
-    bool is_force = std::any_of(inter.begin(), inter.end(), [&](const auto& i) { return i.name == name; });
-    if (!is_force)
-      throw ModelError({where_outputs, 0, 0},
-                       fmt::format("output '{}' is neither a coordinate (x, x' or x''), a road input nor an interaction force of model '{}'",
-                                   outputs[k], d.model->name),
-                       exit_usage);
-    if (!d.newton.full_system)
-      throw unsupported({where_outputs, 0, 0}, fmt::format("output '{}': interaction forces of a model with massless coordinates or bonds", name));
-    for (const auto& in : inputs)
-      if (index_of(s.coordinates, in) >= 0)
-        throw unsupported({where_outputs, 0, 0},
-                          fmt::format("output '{}' with the generalized force on '{}' as input (the interaction forces are solved for the "
-                                      "model's own inputs)", name, in));
-    if (!forces) {
-      forces = solve_interactions(*d.symbols, d.newton.interactions, d.symbols->parameter_values());
-      Z = to_eigen(forces->Z);
-    }
-    long zi = index_of(forces->unknowns, name);
-    if (zi < 0 || zi >= static_cast<long>(forces->n_interactions)) internal_bug("interaction '" + name + "' not among the unknowns");
-    // The row over w = [q; q'; y; y'; F] (SolvedSystem's columns).
-    f.Ox.row(row) = Z.row(zi).segment(0, n);
-    f.Ov.row(row) = Z.row(zi).segment(n, n);
-    for (size_t in = 0; in < inputs.size(); ++in) {
-      const Eigen::Index c = static_cast<Eigen::Index>(in);
-      if (long r = index_of(s.road_inputs, inputs[in]); r >= 0) {
-        f.D0(row, c) = Z(zi, 2 * n + r);
-        f.D1(row, c) = Z(zi, 2 * n + ny + r);
-      } else if (long l = index_of(s.load_inputs, inputs[in]); l >= 0) {
-        f.D0(row, c) = Z(zi, 2 * n + 2 * ny + l);
-      }
-    }
-  }
-  return f;
-}
-
-std::vector<double> natural_frequencies_hz(const Derivation& d) {
-  rt::ModalResult m = rt::modal_analysis(to_eigen(d.solved.M), to_eigen(d.solved.C), to_eigen(d.solved.K));
-  std::vector<double> out;
-  for (const auto& u : m.undamped)
-    if (!u.zero_mode) out.push_back(u.frequency_hz);
-  return out;
-}
-
-std::vector<double> checked_grid(double from, double to, int points, bool log) {
-  if (!(from > 0) || !std::isfinite(from))
-    throw ModelError({"--from", 0, 0}, fmt::format("the band must start above 0 Hz, got {}", from), exit_usage);
-  if (!(to > 0) || !std::isfinite(to)) throw ModelError({"--to", 0, 0}, fmt::format("the band must end above 0 Hz, got {}", to), exit_usage);
-  if (points < 1) throw ModelError({"--points", 0, 0}, fmt::format("at least one frequency, got {}", points), exit_usage);
-  if (!(to > from) && !(to == from && points == 1))
-    throw ModelError({"--to", 0, 0}, fmt::format("empty band: --from {} Hz is not below --to {} Hz", from, to), exit_usage);
-  return rt::frequency_grid(from, to, points, log);
-}
-
-namespace {
-
-struct FrfCase {
-  std::string name;
-  rt::FrequencyModel model;
-  std::vector<rt::FrequencyPoint> points;
-  std::vector<double> natural_hz;
-};
 
 std::string pair_name(const rt::FrequencyModel& m, Eigen::Index o, Eigen::Index i) {
   return m.outputs[static_cast<size_t>(o)] + "/" + m.inputs[static_cast<size_t>(i)];
@@ -236,54 +105,70 @@ std::string frf_svg(const Model& model, const FrfCase& c, bool linear) {
   return rt::render_svg(fig);
 }
 
-}  // namespace
 
-int frf_command(const FrfRequest& req, std::ostream& out, std::ostream& err) {
-  std::vector<double> grid = checked_grid(req.from, req.to, req.points, req.log);
-  Model base = load_model(req.model_path);
-  const auto cases = parameter_cases(req.scenario_path, base, req.overrides);
-  if (req.skip_check) err << "eomc: warning: --skip-check: the two routes were not compared\n";
+struct FrfOptions {
+  FrfRequest request;
+  std::vector<std::string> sets;
+  std::string output_dir;
+  bool linear = false;  // Bode magnitude linear instead of dB
+};
+
+// Prints the peak of every pair, writes DIR/frf[_case].csv, .json and .svg, only after every
+// case succeeded. Singular frequencies are left out of the files (named on stderr and in the JSON).
+int frf_command(const FrfOptions& o, std::ostream& out, std::ostream& err) {
+  FrfRequest req = o.request;
+  req.overrides = parse_overrides(o.sets);
+  const std::vector<FrfCase> cases = run_frf(req, err);
+  const Model base = load_model(req.model_path);
+  const std::filesystem::path dir = o.output_dir.empty() ? default_output_dir(req.model_path, "frf") : o.output_dir;
   std::vector<std::pair<std::filesystem::path, std::string>> files;
   std::string text;
-  std::filesystem::path dir = req.output_dir;
-  for (const auto& [name, overrides] : cases) {
-    Derivation d = derive_model(base, overrides);
-    if (!req.skip_check) require_identical_routes(d, 2);
-    FrfCase c;
-    c.name = name;
-    c.model = frequency_model(d, req.inputs, req.outputs);
-    c.natural_hz = natural_frequencies_hz(d);
-    c.points = rt::frequency_response(c.model, grid);
+  for (const FrfCase& c : cases) {
+    const size_t n_points = c.points.size();
     text += fmt::format("eomc frf {}{}: {} coordinates, {} frequencies from {} to {} Hz ({} spacing)\n", base.file,
-                        name.empty() ? "" : " [" + name + "]", d.solved.n(), grid.size(), req.from, req.to, req.log ? "log" : "linear");
-    for (const auto& pt : c.points)
-      if (pt.singular) {
-        auto near = std::min_element(c.natural_hz.begin(), c.natural_hz.end(),
-                                     [&](double a, double b) { return std::fabs(a - pt.frequency_hz) < std::fabs(b - pt.frequency_hz); });
-        err << fmt::format("eomc frf: warning: {} Hz: the dynamic stiffness K - w^2 M + j w C is singular (reciprocal condition {:.1e}){}; "
-                           "the point is left out of the files\n",
-                           pt.frequency_hz, pt.rcond,
-                           near == c.natural_hz.end() ? std::string() : fmt::format(", an undamped natural frequency is {} Hz", *near));
-      }
+                        c.name.empty() ? "" : " [" + c.name + "]", c.coordinates, n_points, req.from, req.to, req.log ? "log" : "linear");
     text += fmt::format("  {:<32}  {:>14}  {:>12}\n", "output/input", "peak |H|", "at f (Hz)");
-    for (Eigen::Index o = 0; o < c.model.Ox.rows(); ++o)
+    for (Eigen::Index r = 0; r < c.model.Ox.rows(); ++r)
       for (Eigen::Index i = 0; i < c.model.B0.cols(); ++i) {
         double peak = -1, at = 0;
         for (const auto& pt : c.points)
-          if (!pt.singular && std::abs(pt.H(o, i)) > peak) peak = std::abs(pt.H(o, i)), at = pt.frequency_hz;
-        text += peak < 0 ? fmt::format("  {:<32}  {:>14}\n", pair_name(c.model, o, i), "(all singular)")
-                         : fmt::format("  {:<32}  {:>14.6g}  {:>12.4f}\n", pair_name(c.model, o, i), peak, at);
+          if (!pt.singular && std::abs(pt.H(r, i)) > peak) peak = std::abs(pt.H(r, i)), at = pt.frequency_hz;
+        text += peak < 0 ? fmt::format("  {:<32}  {:>14}\n", pair_name(c.model, r, i), "(all singular)")
+                         : fmt::format("  {:<32}  {:>14.6g}  {:>12.4f}\n", pair_name(c.model, r, i), peak, at);
       }
-    std::string stem = name.empty() ? "frf" : "frf_" + name;
+    std::string stem = c.name.empty() ? "frf" : "frf_" + c.name;
     files.push_back({dir / (stem + ".csv"), frf_csv(c)});
     files.push_back({dir / (stem + ".json"), frf_json(base, c)});
-    files.push_back({dir / (stem + ".svg"), frf_svg(base, c, req.linear)});
+    files.push_back({dir / (stem + ".svg"), frf_svg(base, c, o.linear)});
   }
   for (const auto& [path, t] : files) write_file_atomically(path, t);
   out << text;
   for (const auto& f : files) out << "wrote " << f.first.string() << "\n";
   out << std::flush;
   return exit_ok;
+}
+
+}  // namespace
+
+Subcommand add_frf_command(CLI::App& app) {
+  auto o = std::make_shared<FrfOptions>();
+  FrfRequest& r = o->request;
+  CLI::App* frf = app.add_subcommand("frf", "frequency responses H(jw) from inputs to outputs: CSV, JSON and a Bode plot (SVG)");
+  frf->add_option("model", r.model_path, "model file (TOML)")->required();
+  frf->add_option("scenario", r.scenario_path, "scenario file: one response per case (optional)");
+  frf->add_option("--input", r.inputs, "a road input (displacement with its rate) or a load (repeatable)")->required();
+  frf->add_option("--output", r.outputs,
+                  "x (coordinate), x' (velocity), x'' (acceleration), an interaction force, or a road input (repeatable)")
+      ->required();
+  frf->add_option("--from", r.from, "lowest frequency (Hz, > 0)")->required();
+  frf->add_option("--to", r.to, "highest frequency (Hz)")->required();
+  frf->add_option("--points", r.points, "number of frequencies, ends included (default 200)");
+  frf->add_flag("--log", r.log, "space the frequencies equally in log f");
+  frf->add_flag("--linear", o->linear, "Bode magnitude linear (log axis) instead of dB");
+  frf->add_option("-o,--output-dir", o->output_dir, "output directory (default out/<model>/frf)");
+  frf->add_option("--set", o->sets, "override a parameter: NAME=VALUE (repeatable)");
+  frf->add_flag("--skip-check", r.skip_check, "do not compare the two routes first");
+  return {frf, [o](std::ostream& out, std::ostream& err) { return frf_command(*o, out, err); }};
 }
 
 }  // namespace eomc

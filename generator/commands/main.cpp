@@ -2,7 +2,7 @@
 #include <iostream>
 
 #include "commands/cli.hpp"
-#include "commands/ranks.hpp"
+#include "analysis/ranks.hpp"
 
 int main(int argc, char** argv) {
   eomc::Ranks::start(&argc, &argv);

@@ -1,18 +1,15 @@
-// The modes command: modal analysis of the derived system, tables, CSV and JSON.
-#include "commands/modes_command.hpp"
-
+// eomc modes: the modal analysis of analysis/modes as tables, CSV and JSON (sweeps: sweep_command).
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <memory>
 
+#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include "check/check_derivation.hpp"
-#include "check/sanity_checks.hpp"
-#include "commands/scenario.hpp"
-#include "derive/solve.hpp"
+#include "analysis/modes.hpp"
+#include "commands/subcommands.hpp"
+#include "commands/sweep_command.hpp"
 #include "model/load_model.hpp"
 #include "model/model_error.hpp"
 #include "output/output_files.hpp"
@@ -20,37 +17,7 @@
 
 namespace eomc {
 
-ModesReport analyse_modes(const Derivation& d, double zero_tolerance) {
-  return analyse_modes(d, d.solved, d.symbols->parameter_values(), zero_tolerance);
-}
-
-ModesReport analyse_modes(const Derivation& d, const SolvedSystem& solved, const GiNaC::exmap& values, double zero_tolerance) {
-  ModesReport r;
-  r.modes = rt::modal_analysis(to_eigen(solved.M), to_eigen(solved.C), to_eigen(solved.K), zero_tolerance);
-  r.coordinates = solved.coordinates;
-  // The body mass matrices are over all the model's coordinates; the mode shapes only over the
-  // dynamic ones (massless coordinates condensed, and they carry no mass): pick those rows.
-  std::vector<unsigned> dynamic;
-  std::vector<std::string> all = d.symbols->coordinate_names();
-  for (const auto& c : solved.coordinates)
-    dynamic.push_back(static_cast<unsigned>(std::find(all.begin(), all.end(), c) - all.begin()));
-  std::vector<Eigen::MatrixXd> parts;
-  for (const auto& p : d.newton.parts) {
-    if (p.kind != "body") continue;
-    r.bodies.push_back(p.name);
-    GiNaC::matrix m(static_cast<unsigned>(dynamic.size()), static_cast<unsigned>(dynamic.size()));
-    const LinearSystem share = p.contribution();
-    for (unsigned i = 0; i < m.rows(); ++i)
-      for (unsigned j = 0; j < m.cols(); ++j) m(i, j) = share.M(dynamic[i], dynamic[j]).subs(values).evalf();
-    parts.push_back(to_eigen(m));
-  }
-  for (const auto& mode : r.modes.undamped) r.energy.push_back(rt::energy_shares(mode.shape, parts));
-  Eigen::MatrixXd zero(static_cast<Eigen::Index>(r.coordinates.size()), r.modes.zero_modes);
-  for (int k = 0, c = 0; k < static_cast<int>(r.modes.undamped.size()); ++k)
-    if (r.modes.undamped[k].zero_mode) zero.col(c++) = r.modes.undamped[k].shape;
-  r.zero_names = name_zero_modes(d, solved, values, to_eigen(solved.K), zero);
-  return r;
-}
+namespace {
 
 std::string format_modes(const Model& model, const ModesReport& r) {
   std::string out = fmt::format("eomc modes {}{}: {} coordinates, {} zero mode(s) (|w^2| <= {:g} x max |w^2|), residual {:.1e}\n",
@@ -95,8 +62,6 @@ std::string format_modes(const Model& model, const ModesReport& r) {
   }
   return out;
 }
-
-namespace {
 
 std::string modes_csv(const ModesReport& r) {
   std::string out = "mode,frequency_hz,eigenvalue,zero_mode";
@@ -149,34 +114,69 @@ std::string modes_json(const Model& model, const ModesReport& r) {
   return out + "  ]\n}\n";
 }
 
-}  // namespace
+struct ModesOptions {
+  ModesRequest request;
+  std::vector<std::string> sets, sweeps;
+  std::string output_dir;
+  SweepRequest sweep;  // its modes and min_hz; the rest from `request`
+};
 
-int modes_command(const ModesRequest& req, std::ostream& out, std::ostream& err) {
-  Model base = load_model(req.model_path);
-  const auto cases = parameter_cases(req.scenario_path, base, req.overrides);
+// Per scenario case (or once): prints the tables, writes CSV and JSON when -o is given.
+int modes_command(const ModesOptions& o, std::ostream& out, std::ostream& err) {
+  ModesRequest req = o.request;
+  req.overrides = parse_overrides(o.sets);
+  if (!o.sweeps.empty()) {
+    if (!req.scenario_path.empty()) throw usage_error("--sweep", "--sweep and a scenario file cannot be combined");
+    SweepRequest sweep = o.sweep;
+    sweep.model_path = req.model_path;
+    sweep.overrides = req.overrides;
+    for (const auto& s : o.sweeps) sweep.axes.push_back(parse_sweep_axis(s));
+    sweep.zero_tolerance = req.zero_tolerance;
+    sweep.skip_check = req.skip_check;
+    return sweep_command(sweep, o.output_dir.empty() ? default_output_dir(req.model_path) : o.output_dir, out, err);
+  }
+  const std::vector<ModesReport> reports = run_modes(req, err);
+  const Model base = load_model(req.model_path);
   std::string text;
   std::vector<std::pair<std::filesystem::path, std::string>> files;
-  if (req.skip_check) err << "eomc: warning: --skip-check: the two routes were not compared\n";
-  for (const auto& [name, overrides] : cases) {
-    Derivation d = derive_model(base, overrides);
-    std::ostringstream warnings;
-    report_sanity_warnings(d, warnings, req.zero_tolerance);
-    if (!warnings.str().empty()) err << (name.empty() ? "" : fmt::format("eomc modes [{}]:\n", name)) << warnings.str();
-    if (!req.skip_check) require_identical_routes(d, 2);
-    ModesReport r = analyse_modes(d, req.zero_tolerance);
-    r.case_name = name;
+  const std::filesystem::path dir = o.output_dir;
+  for (const ModesReport& r : reports) {
     text += format_modes(base, r) + "\n";
-    std::string stem = name.empty() ? "modes" : "modes_" + name;
-    std::filesystem::path dir = req.output_dir;
+    std::string stem = r.case_name.empty() ? "modes" : "modes_" + r.case_name;
     files.push_back({dir / (stem + ".csv"), modes_csv(r)});
     files.push_back({dir / (stem + "_damped.csv"), damped_csv(r)});
     files.push_back({dir / (stem + ".json"), modes_json(base, r)});
   }
-  if (!req.output_dir.empty()) {
-    write_files_atomically(files);  // all or nothing, also on SIGINT/SIGTERM
-  }
+  if (!o.output_dir.empty()) write_files_atomically(files);  // all or nothing, also on SIGINT/SIGTERM
   out << text << std::flush;
   return exit_ok;
+}
+
+}  // namespace
+
+Subcommand add_modes_command(CLI::App& app) {
+  auto o = std::make_shared<ModesOptions>();
+  ModesRequest& r = o->request;
+  CLI::App* modes = app.add_subcommand("modes", "natural frequencies, damping ratios, mode shapes and energy shares");
+  modes->add_option("model", r.model_path, "model file (TOML)")->required();
+  modes->add_option("scenario", r.scenario_path, "scenario file: one analysis per case (optional)");
+  modes->add_option("-o,--output", o->output_dir, "also write modes*.csv and modes*.json into this directory");
+  modes->add_option("--set", o->sets, "override a parameter: NAME=VALUE (repeatable)");
+  modes->add_option("--zero-tolerance", r.zero_tolerance, "zero modes: |w^2| <= tolerance x max |w^2| (default 1e-10)");
+  modes->add_flag("--skip-check", r.skip_check, "do not compare the two routes first");
+  // The sweep (analysis/sweep.hpp): e.g. the shuttle's frequencies against the Booster level (Figure 6).
+  modes->add_option("--sweep", o->sweeps,
+                    "sweep a parameter: NAME=FROM:TO:N (N values, ends included; repeat to sweep several together, same N); "
+                    "writes sweep.csv and sweep.svg into -o DIR (default out/<model>), progress on stderr");
+  modes->add_option("--sweep-modes", o->sweep.modes, "frequencies per sweep point: the lowest elastic ones (default 8)");
+  modes->add_option("--sweep-min-hz", o->sweep.min_hz, "leave out modes below this frequency, e.g. 5 for the shuttle's 1-3 Hz slosh modes (default 0)");
+  modes->footer(
+      "Sweep example (the shuttle report's Figure 6: Orbiter full, both Booster tanks from empty to full):\n"
+      "  eomc modes models/shuttle.toml --set level5=0.983 --set level7=0.983 \\\n"
+      "      --sweep level1=0:0.983:21 --sweep level3=0:0.983:21 --sweep-min-hz 5 -o out/shuttle\n"
+      "Each topology (the items its 'when' conditions keep) is derived once and checked by both routes unless --skip-check; "
+      "every point is evaluated exactly from it. A failing point stops the sweep, names the point and writes no file.");
+  return {modes, [o](std::ostream& out, std::ostream& err) { return modes_command(*o, out, err); }};
 }
 
 }  // namespace eomc

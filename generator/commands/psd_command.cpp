@@ -1,77 +1,20 @@
-// The psd command: road cross-spectra through the frequency responses, RMS and ride comfort.
-#include "commands/psd_command.hpp"
-
+// eomc psd: the road response spectra of analysis/psd as an RMS table, CSV, JSON and SVG.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 
+#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include "check/check_derivation.hpp"
-#include "commands/frf_command.hpp"
+#include "analysis/psd.hpp"
+#include "commands/subcommands.hpp"
 #include "eomc/svg_plot.hpp"
-#include "model/load_model.hpp"
 #include "model/model_error.hpp"
 #include "output/output_files.hpp"
 #include "output/print_equations.hpp"
 
 namespace eomc {
-
-ComfortAxis parse_comfort(const std::string& text) {
-  auto eq = text.find('=');
-  ComfortAxis c;
-  std::string axis = eq == std::string::npos ? "" : text.substr(eq + 1);
-  c.output = text.substr(0, eq);
-  if (eq == std::string::npos || c.output.empty() || axis.size() != 1 || std::string("xyz").find(axis[0]) == std::string::npos)
-    throw ModelError({"--comfort", 0, 0}, fmt::format("expected OUTPUT=AXIS with AXIS x, y or z (e.g. x3''=z), got '{}'", text), exit_usage);
-  if (!c.output.ends_with("''"))
-    throw ModelError({"--comfort", 0, 0}, fmt::format("'{}': ride comfort weights an acceleration (a coordinate followed by '')", c.output),
-                     exit_usage);
-  c.axis = axis[0];
-  c.weighting = c.axis == 'z' ? rt::ComfortWeighting::Wk : rt::ComfortWeighting::Wd;
-  c.k = c.axis == 'z' ? 1.0 : 1.4;
-  return c;
-}
-
-PsdRun run_psd(const PsdRequest& req, std::ostream& err) {
-  if (!(req.speed > 0) || !std::isfinite(req.speed))
-    throw ModelError({"--speed", 0, 0}, fmt::format("the speed must be positive (model length unit per second), got {}", req.speed), exit_usage);
-  std::vector<double> grid = checked_grid(req.from, req.to, req.points, true);
-  if (grid.size() < 2) throw ModelError({"--points", 0, 0}, "a band needs at least 2 frequencies", exit_usage);
-  PsdRun run;
-  for (const auto& c : req.comfort) run.comfort.push_back(parse_comfort(c));
-  std::vector<std::string> outputs = req.outputs;
-  for (const auto& c : run.comfort)
-    if (std::find(outputs.begin(), outputs.end(), c.output) == outputs.end()) outputs.push_back(c.output);
-  Derivation d = derive_model_file(req.model_path, req.overrides);
-  if (req.skip_check) err << "eomc: warning: --skip-check: the two routes were not compared\n";
-  else require_identical_routes(d, 2);
-  run.road = load_road(req.road_path, *d.model, *d.symbols);
-  std::vector<std::string> inputs;
-  for (const auto& w : run.road.wheels) inputs.push_back(w.input);
-  run.model = frequency_model(d, inputs, outputs, req.road_path + " [wheels]");
-  run.excitation.psd = run.road.psd;
-  run.excitation.coherence = run.road.coherence;
-  run.excitation.speed = req.speed;
-  for (size_t k = 0; k < run.road.wheels.size(); ++k)
-    run.excitation.wheels.push_back({static_cast<int>(k), run.road.wheels[k].track, run.road.wheels[k].distance});
-  run.spectra = rt::response_spectra(run.model, run.excitation, grid);
-  for (double f : run.spectra.singular_hz)
-    err << fmt::format("eomc psd: warning: {} Hz: the dynamic stiffness is singular; the point is left out of the spectra and the RMS\n", f);
-  for (Eigen::Index o = 0; o < static_cast<Eigen::Index>(outputs.size()); ++o) run.rms.push_back(rt::spectral_rms(run.spectra, o));
-  std::vector<double> ks;
-  for (const auto& c : run.comfort) {
-    auto o = std::find(outputs.begin(), outputs.end(), c.output) - outputs.begin();
-    run.weighted_rms.push_back(rt::spectral_rms(run.spectra, o, rt::comfort_weighting_magnitudes(c.weighting, grid)));
-    ks.push_back(c.k);
-  }
-  run.total_value = rt::vibration_total_value(ks, run.weighted_rms);
-  run.natural_hz = natural_frequencies_hz(d);
-  run.length_unit = model_length_unit(*d.model);
-  for (const auto& c : d.model->coordinates) run.coordinate_units[c.name] = c.unit;
-  run.meters_per_unit = rt::meters_per_length_unit(run.length_unit);
-  return run;
-}
 
 namespace {
 
@@ -105,9 +48,17 @@ std::string road_summary(const PsdRun& run, double speed, const std::string& mod
   return fmt::format("road: {}; tracks {}; speed {} {}/s", psd, tracks, speed, unit);
 }
 
-}  // namespace
+struct PsdOptions {
+  PsdRequest request;
+  std::vector<std::string> sets;
+  std::string output_dir;
+};
 
-int psd_command(const PsdRequest& req, std::ostream& out, std::ostream& err) {
+// Runs, prints the RMS table, writes DIR/psd.csv, psd.json, psd.svg.
+int psd_command(const PsdOptions& o, std::ostream& out, std::ostream& err) {
+  PsdRequest req = o.request;
+  req.overrides = parse_overrides(o.sets);
+  if (req.outputs.empty() && req.comfort.empty()) throw usage_error("--output", "name at least one --output or --comfort");
   PsdRun run = run_psd(req, err);
   const auto& outputs = run.model.outputs;
   const auto& sp = run.spectra;
@@ -160,7 +111,7 @@ int psd_command(const PsdRequest& req, std::ostream& out, std::ostream& err) {
     fig.panels.push_back(std::move(p));
   }
   fig.panel_height = 300;
-  std::filesystem::path dir = req.output_dir;
+  std::filesystem::path dir = o.output_dir.empty() ? default_output_dir(req.model_path, "psd") : o.output_dir;
   std::vector<std::pair<std::filesystem::path, std::string>> files = {
       {dir / "psd.csv", csv}, {dir / "psd.json", json}, {dir / "psd.svg", rt::render_svg(fig)}};
   for (const auto& [path, t] : files) write_file_atomically(path, t);
@@ -182,6 +133,26 @@ int psd_command(const PsdRequest& req, std::ostream& out, std::ostream& err) {
   for (const auto& f : files) out << "wrote " << f.first.string() << "\n";
   out << std::flush;
   return exit_ok;
+}
+
+}  // namespace
+
+Subcommand add_psd_command(CLI::App& app) {
+  auto o = std::make_shared<PsdOptions>();
+  PsdRequest& r = o->request;
+  CLI::App* psd = app.add_subcommand("psd", "response PSDs and RMS over a random road (ISO 8608 or a table), ISO 2631-1 ride comfort");
+  psd->add_option("model", r.model_path, "model file (TOML)")->required();
+  psd->add_option("road", r.road_path, "road file (TOML): the PSD, the tracks and the wheels")->required();
+  psd->add_option("--speed", r.speed, "vehicle speed (model length unit per second, > 0)")->required();
+  psd->add_option("--output", r.outputs, "x, x', x'', an interaction force or a road input (repeatable)");
+  psd->add_option("--comfort", r.comfort, "ISO 2631-1 weighted RMS of an acceleration: NAME''=AXIS, AXIS z (Wk) or x, y (Wd) (repeatable)");
+  psd->add_option("--from", r.from, "lower end of the band (Hz, default 0.5)");
+  psd->add_option("--to", r.to, "upper end of the band (Hz, default 50)");
+  psd->add_option("--points", r.points, "log-spaced frequencies over the band (default 1000)");
+  psd->add_option("-o,--output-dir", o->output_dir, "output directory (default out/<model>/psd)");
+  psd->add_option("--set", o->sets, "override a parameter: NAME=VALUE (repeatable)");
+  psd->add_flag("--skip-check", r.skip_check, "do not compare the two routes first");
+  return {psd, [o](std::ostream& out, std::ostream& err) { return psd_command(*o, out, err); }};
 }
 
 }  // namespace eomc

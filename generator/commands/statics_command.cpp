@@ -1,125 +1,85 @@
-// eomc statics: the derivation's equilibrium, confirmed by the runtime model, as a table, CSV or JSON.
-#include "commands/statics_command.hpp"
+// eomc statics: the equilibrium of analysis/statics as a table, CSV or JSON.
+#include <memory>
 
-#include <cmath>
-
+#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include "check/check_derivation.hpp"
+#include "analysis/statics.hpp"
+#include "commands/subcommands.hpp"
 #include "model/model_error.hpp"
-#include "output/model_program.hpp"
 #include "output/output_files.hpp"
 #include "output/print_equations.hpp"
 
 namespace eomc {
 
-Eigen::VectorXd static_state_of(const Derivation& d, const rt::ForceLawModel& model) {
-  const int n = model.n_states() / 2;
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(2 * n);
-  int j = 0;
-  for (size_t i = 0; i < d.model->coordinates.size(); ++i)
-    if (!d.model->coordinates[i].massless) x(j++) = d.nonlinear->statics.q[i];
-  // The runtime's Newton iteration from the derivation's state: both must find the same point.
-  Eigen::VectorXd refined = x;
-  std::string why;
-  std::vector<double> u(static_cast<size_t>(model.n_inputs()), 0.0);
-  if (!rt::static_state(model, u.data(), refined, why))
-    throw ModelError({d.model->file, 0, 0}, "no static equilibrium: " + why);
-  const double scale = std::max(1e-12, x.lpNorm<Eigen::Infinity>());
-  if ((refined - x).lpNorm<Eigen::Infinity>() > 1e-8 * scale)
-    internal_bug(fmt::format("the static equilibria of the derivation and the runtime model differ by {:.3g}", (refined - x).lpNorm<Eigen::Infinity>()));
-  return refined;
-}
-
-Equilibrium equilibrium_of(const Derivation& d) {
-  Equilibrium e;
-  e.model = std::make_unique<rt::ForceLawModel>(std::make_shared<const rt::NonlinearProgram>(compile_nonlinear_program(d)));
-  e.x = static_state_of(d, *e.model);
-  std::vector<double> u(static_cast<size_t>(e.model->n_inputs()), 0.0);
-  e.outputs.resize(static_cast<size_t>(e.model->n_outputs()));
-  e.model->outputs(0, e.x.data(), u.data(), e.outputs.data());
-  return e;
-}
-
 namespace {
 
-struct Row {
-  std::string kind, name;
-  double value;
-  std::string note;
-};
-
-std::vector<Row> statics_rows(const Derivation& d, const Equilibrium& eq) {
-  std::vector<Row> rows;
-  const rt::ForceLawModel& model = *eq.model;
-  const std::vector<double>& out = eq.outputs;
-  const int n = model.n_states() / 2;
-  for (int i = 0; i < n; ++i) rows.push_back({"coordinate", model.state_name(i), eq.x(i), "static deflection from the unstressed reference"});
-  const int nz = model.linear_part().n_outputs();
-  for (int k = 0; k < nz; ++k) {
-    std::string name = model.output_name(k);
-    if (name.starts_with("guide.")) continue;  // implicit guides: reactions of directions no body uses
-    rows.push_back({"force", name, out[static_cast<size_t>(k)], ""});
-  }
-  for (size_t k = 0; k < d.nonlinear->elements.size(); ++k) {
-    const NonlinearElement& el = d.nonlinear->elements[k];
-    double T = out[static_cast<size_t>(nz) + k];
-    if (el.kind == rt::ForceLaw::Kind::contact)
-      rows.push_back({"contact", el.name, -T, fmt::format("load (compression); deflection {:.6g}", -d.nonlinear->statics.elongation[k])});
-    else
-      rows.push_back({"tension", el.name, T, fmt::format("{} law", el.kind == rt::ForceLaw::Kind::linear ? "switched linear" : law_kind_name(el.spring->law->kind))});
-  }
-  return rows;
-}
-
-std::string as_table(const Derivation& d, const std::vector<Row>& rows) {
-  std::string s = fmt::format("Static equilibrium of {} ({}), coordinates from the unstressed reference\n", d.model->name,
-                              d.model->gravity ? "under gravity" : "no gravity");
+std::string as_table(const StaticsReport& r) {
+  const std::vector<StaticsRow>& rows = r.rows;
+  std::string s = fmt::format("Static equilibrium of {} ({}), coordinates from the unstressed reference\n", r.model_name,
+                              r.gravity ? "under gravity" : "no gravity");
   std::string kind;
-  for (const Row& r : rows) {
-    if (r.kind != kind) {
-      kind = r.kind;
+  for (const StaticsRow& row : rows) {
+    if (row.kind != kind) {
+      kind = row.kind;
       s += kind == "coordinate" ? "\nstatic deflections:\n"
            : kind == "force"    ? "\ninteraction forces and moments (Newton-Euler route):\n"
            : kind == "contact"  ? "\ncontact loads:\n"
                                 : "\nnonlinear spring tensions:\n";
     }
-    s += fmt::format("  {:<36} {:>16.9g}{}\n", r.name, r.value, r.note.empty() || kind == "coordinate" ? "" : "  " + r.note);
+    s += fmt::format("  {:<36} {:>16.9g}{}\n", row.name, row.value, row.note.empty() || kind == "coordinate" ? "" : "  " + row.note);
   }
   return s;
 }
 
-std::string as_csv(const std::vector<Row>& rows) {
+std::string as_csv(const std::vector<StaticsRow>& rows) {
   std::string s = "kind,name,value\n";
-  for (const Row& r : rows) s += fmt::format("{},{},{:.17g}\n", r.kind, r.name, r.value);
+  for (const StaticsRow& row : rows) s += fmt::format("{},{},{:.17g}\n", row.kind, row.name, row.value);
   return s;
 }
 
-std::string as_json(const Derivation& d, const std::vector<Row>& rows) {
-  std::string s = fmt::format("{{\n  \"model\": {},\n  \"gravity\": {},\n  \"rows\": [\n", json_string(d.model->name), d.model->gravity ? "true" : "false");
+std::string as_json(const StaticsReport& r) {
+  const std::vector<StaticsRow>& rows = r.rows;
+  std::string s = fmt::format("{{\n  \"model\": {},\n  \"gravity\": {},\n  \"rows\": [\n", json_string(r.model_name), r.gravity ? "true" : "false");
   for (size_t i = 0; i < rows.size(); ++i)
     s += fmt::format("    {{\"kind\": {}, \"name\": {}, \"value\": {:.17g}}}{}\n", json_string(rows[i].kind), json_string(rows[i].name),
                      rows[i].value, i + 1 < rows.size() ? "," : "");
   return s + "  ]\n}\n";
 }
 
+struct StaticsOptions {
+  StaticsRequest request;
+  std::vector<std::string> sets;
+  std::string format = "table", output;
+};
+
+int statics_command(const StaticsOptions& o, std::ostream& out, std::ostream& err) {
+  if (o.format != "table" && o.format != "csv" && o.format != "json")
+    throw usage_error("--format", fmt::format("unknown format '{}' (table, csv, json)", o.format));
+  StaticsRequest req = o.request;
+  req.overrides = parse_overrides(o.sets);
+  StaticsReport r = run_statics(req, err);
+  if (!r.nonlinear) {
+    err << "eomc: note: " << req.model_path << " has no gravity and no force laws: its equilibrium is the reference, with no static forces\n";
+    return exit_ok;
+  }
+  std::string text = o.format == "csv" ? as_csv(r.rows) : o.format == "json" ? as_json(r) : as_table(r);
+  if (o.output.empty()) out << text;
+  else write_file_atomically(o.output, text);
+  return exit_ok;
+}
+
 }  // namespace
 
-int run_statics(const StaticsRequest& req, std::ostream& out, std::ostream& err) {
-  if (req.format != "table" && req.format != "csv" && req.format != "json")
-    throw ModelError({"--format", 0, 0}, fmt::format("unknown format '{}' (table, csv, json)", req.format), exit_usage);
-  Derivation d = derive_model_file(req.model_path, req.overrides);
-  if (req.skip_check) err << "eomc: warning: --skip-check: the two routes were not compared\n";
-  else require_identical_routes(d);
-  if (!d.nonlinear) {
-    err << "eomc: note: " << req.model_path << " has no gravity and no force laws: its equilibrium is the reference, with no static forces\n";
-    return 0;
-  }
-  std::vector<Row> rows = statics_rows(d, equilibrium_of(d));
-  std::string text = req.format == "csv" ? as_csv(rows) : req.format == "json" ? as_json(d, rows) : as_table(d, rows);
-  if (req.output.empty()) out << text;
-  else write_file_atomically(req.output, text);
-  return 0;
+Subcommand add_statics_command(CLI::App& app) {
+  auto o = std::make_shared<StaticsOptions>();
+  CLI::App* statics = app.add_subcommand("statics", "static equilibrium under gravity: deflections, element forces, contact loads");
+  statics->add_option("model", o->request.model_path, "model file (TOML)")->required();
+  statics->add_option("--format", o->format, "table (default), csv or json");
+  statics->add_option("-o,--output", o->output, "write to this file instead of standard output");
+  statics->add_option("--set", o->sets, "override a parameter: NAME=VALUE (repeatable)");
+  statics->add_flag("--skip-check", o->request.skip_check, "do not compare the two routes first");
+  return {statics, [o](std::ostream& out, std::ostream& err) { return statics_command(*o, out, err); }};
 }
 
 }  // namespace eomc

@@ -16,6 +16,7 @@ enum ExitCode : int {
   exit_unsupported = 3,  // the model uses a feature this version cannot derive yet
   exit_check_failed = 4, // the Lagrange and Newton-Euler routes give different equations
   exit_io_error = 5,     // a file could not be read or written
+  exit_run_failed = 6,   // a simulation failed (blow-up, tolerance not met, non-finite result)
   exit_internal = 70,    // an eomc bug
 };
 
@@ -37,6 +38,11 @@ class ModelError : public std::runtime_error {
 // A feature named by the format but not derivable yet: a ModelError with its own exit code.
 inline ModelError unsupported(SourceLoc loc, const std::string& what) {
   return ModelError(std::move(loc), what + " is not supported yet", exit_unsupported);
+}
+
+// A bad command-line option (or Python argument) value: located at the option, exit code 1.
+inline ModelError usage_error(const std::string& option, const std::string& what) {
+  return ModelError({option, 0, 0}, what, exit_usage);
 }
 
 // An internal invariant failed: this is an eomc bug, not a user error.

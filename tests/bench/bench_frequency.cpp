@@ -8,8 +8,8 @@
 
 #include <Eigen/Dense>
 
-#include "commands/frf_command.hpp"
-#include "commands/road_file.hpp"
+#include "analysis/frequency_response.hpp"
+#include "analysis/road_file.hpp"
 #include "derive/pipeline.hpp"
 #include "derive/solve.hpp"
 #include "eomc/road_spectrum.hpp"

@@ -4,9 +4,9 @@
 
 #include <sstream>
 
-#include "commands/modes_command.hpp"
-#include "commands/study.hpp"
-#include "commands/topology_cache.hpp"
+#include "analysis/modes.hpp"
+#include "analysis/study.hpp"
+#include "analysis/topology_cache.hpp"
 #include "derive/pipeline.hpp"
 #include "model/load_model.hpp"
 #include "model/symbols.hpp"

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <string>
 
-#include "commands/scenario.hpp"
+#include "analysis/scenario.hpp"
 #include "model/load_model.hpp"
 #include "model/model_error.hpp"
 #include "model/source_file.hpp"

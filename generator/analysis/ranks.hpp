@@ -34,4 +34,10 @@ class Ranks {
   bool mpi_ = false;
 };
 
+// Thrown by a study or sweep on the MPI ranks that do not own the failing point (that rank
+// reports it): exit with the owner's code.
+struct ExitQuietly {
+  int code;
+};
+
 }  // namespace eomc

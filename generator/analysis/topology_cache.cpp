@@ -1,5 +1,5 @@
 // Derivations per topology and the exact evaluation of each study point.
-#include "commands/topology_cache.hpp"
+#include "analysis/topology_cache.hpp"
 
 #include <fmt/format.h>
 

@@ -1,4 +1,6 @@
-// eomc simulate: a model and a scenario to time histories (CSV) and a plot (SVG).
+// Simulation of a scenario's cases: a model and a scenario to time histories per case (linear,
+// or nonlinear from the static equilibrium for a model with force laws), on the runtime's
+// integrators. Writes nothing: commands/simulate_command writes the CSV and SVG files.
 #pragma once
 
 #include <map>
@@ -8,8 +10,8 @@
 
 #include <ginac/ginac.h>
 
-#include "commands/scenario.hpp"
-#include "commands/section_stresses.hpp"
+#include "analysis/scenario.hpp"
+#include "analysis/section_stresses.hpp"
 #include "derive/pipeline.hpp"
 #include "eomc/road_synthesis.hpp"
 #include "eomc/nonlinear_model.hpp"
@@ -19,7 +21,7 @@
 namespace eomc {
 
 struct SimulateRequest {
-  std::string model_path, scenario_path, output_dir;
+  std::string model_path, scenario_path;
   std::map<std::string, GiNaC::numeric> overrides;  // on top of each case's parameters
   std::string method;                                // overrides the scenario's and the cases'
   double step = 0;                                   // overrides when > 0
@@ -71,15 +73,12 @@ std::map<std::string, GiNaC::numeric> case_overrides(const SimulateRequest& req,
 rt::RoadSynthesis synthesize_scenario_road(const Scenario& scenario, const Derivation& d);
 
 // One case of a model with force laws, integrated nonlinear from its static equilibrium
-// (commands/nonlinear_case.cpp): coordinates as deviations from that equilibrium, interaction
+// (analysis/nonlinear_case.cpp): coordinates as deviations from that equilibrium, interaction
 // forces in total (static and dynamic), and a column "<contact>.in_contact" per contact.
 // `compiled`: the emitted solver (simulate --compile) at the case's parameters, else null (the
 // interpreted model).
 CaseRun run_nonlinear_case(const SimulateRequest& req, const Scenario& sc, const ScenarioCase& c, const Derivation& d,
                            std::shared_ptr<const rt::RoadSynthesis> road, const rt::NonlinearModel* compiled = nullptr);
 
-// The command: runs, then writes <dir>/<case>.csv and <dir>/plot.svg through temporary files
-// and renames, only when every case succeeded. Returns the exit code.
-int simulate_command(const SimulateRequest& req, std::ostream& out, std::ostream& err);
 
 }  // namespace eomc

@@ -1,4 +1,4 @@
-// eomc modes --sweep: the modal analysis over a range of parameter values (the shuttle's
+// The modal analysis over a range of parameter values (the shuttle's
 // natural frequencies against the Booster liquid level, the report's Figure 6).
 #pragma once
 
@@ -23,7 +23,7 @@ struct SweepAxis {
 SweepAxis parse_sweep_axis(const std::string& text);
 
 struct SweepRequest {
-  std::string model_path, output_dir;               // output_dir: sweep.csv and sweep.svg go there
+  std::string model_path;
   std::map<std::string, GiNaC::numeric> overrides;  // --set, applied at every point
   std::vector<SweepAxis> axes;                      // advanced together (same N): point k sets each axis to its k-th value
   int modes = 8;                                    // frequencies per point: the lowest elastic ones ...
@@ -32,12 +32,25 @@ struct SweepRequest {
   bool skip_check = false;
 };
 
+// One point's result: the swept parameters' values and the lowest elastic frequencies at or
+// above min_hz (at most `modes`).
+struct SweepPoint {
+  std::vector<double> values;
+  std::vector<double> frequencies;
+};
+
+struct SweepResult {
+  std::vector<SweepPoint> points;  // in point order (every point on rank 0; this rank's elsewhere)
+  size_t topologies = 0;           // derivations made (on this rank)
+  double seconds = 0;              // spent on this rank's points
+};
+
 // Derives and checks the model once per topology (the items its `when` conditions keep; a
-// condition may change the topology between two points) and evaluates every point exactly
-// from that derivation (TopologyCache), prints "[k/N] NAME=VALUE ... (s)" to `err` per point, and writes sweep.csv
-// (point, the swept values, f1..fK in Hz) and sweep.svg (f1..fK against the first swept
-// parameter) only after every point succeeded. A failing point stops the sweep with the
-// point named in the diagnostic and its own exit code; no file is written then.
-int sweep_command(const SweepRequest& req, std::ostream& out, std::ostream& err);
+// condition may change the topology between two points) and evaluates every point exactly from
+// that derivation (TopologyCache); prints "[k/N] NAME=VALUE ... (s)" to `err` per point. Points
+// are spread over the MPI ranks (point k on rank k mod size) and gathered on rank 0. A failing
+// point stops the sweep with the point named in the diagnostic and its own exit code; the
+// ranks that do not own it throw ExitQuietly with that code.
+SweepResult run_sweep(const SweepRequest& req, std::ostream& err);
 
 }  // namespace eomc

@@ -1,5 +1,5 @@
 // dlopen of emitted solvers compiled by the system compiler.
-#include "commands/compile_model.hpp"
+#include "analysis/compile_model.hpp"
 
 #include <dlfcn.h>
 #include <unistd.h>

@@ -1,6 +1,6 @@
 // Studies over parameter points: derive and check once per topology, compile the model to a
 // program, then evaluate and integrate every point numerically on all cores.
-#include "commands/study.hpp"
+#include "analysis/study.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -14,23 +14,21 @@
 #include <Eigen/Sparse>
 #include <fmt/format.h>
 
-#include "commands/ranks.hpp"
-#include "commands/topology_cache.hpp"
+#include "analysis/ranks.hpp"
+#include "analysis/topology_cache.hpp"
 #include "eomc/modal_analysis.hpp"
 #include "eomc/model_program.hpp"
-#include "eomc/svg_plot.hpp"
 #include "model/load_model.hpp"
 #include "model/model_error.hpp"
 #include "model/symbols.hpp"
 #include "output/model_program.hpp"
-#include "output/output_files.hpp"
 
 namespace eomc {
 
 namespace {
 
 ModelError usage(const char* option, const std::string& text, const std::string& why) {
-  return ModelError({option, 0, 0}, fmt::format("'{}': {}", text, why), exit_usage);
+  return usage_error(option, fmt::format("'{}': {}", text, why));
 }
 
 double number_of(const std::string& s, const char* option, const std::string& text) {
@@ -169,9 +167,9 @@ StudyResult run_study(const StudyRequest& req, std::ostream& err) {
   // The points: drawn (seeded per point) or on a grid.
   std::vector<StudyPoint> points;
   const std::map<std::string, GiNaC::numeric> fixed = case_overrides(sim, *c);
-  if (!req.draws.empty() == !req.sweep.empty()) throw ModelError({"--samples", 0, 0}, "a study draws parameters (--draw with --samples) or sweeps them (--sweep), not both", exit_usage);
+  if (!req.draws.empty() == !req.sweep.empty()) throw usage_error("--samples", "a study draws parameters (--draw with --samples) or sweeps them (--sweep), not both");
   if (!req.draws.empty()) {
-    if (req.samples < 1) throw ModelError({"--samples", 0, 0}, "a Monte Carlo study needs --samples N with N >= 1", exit_usage);
+    if (req.samples < 1) throw usage_error("--samples", "a Monte Carlo study needs --samples N with N >= 1");
     for (const auto& d : req.draws) result.parameter_names.push_back(d.name);
     for (int k = 0; k < req.samples; ++k) {
       rt::SampleStream stream(req.seed, static_cast<std::uint64_t>(k));
@@ -182,9 +180,8 @@ StudyResult run_study(const StudyRequest& req, std::ostream& err) {
   } else {
     for (const auto& a : req.sweep) {
       if (a.points != req.sweep.front().points)
-        throw ModelError({"--sweep", 0, 0}, fmt::format("swept parameters advance together: '{}' has {} points, '{}' has {}", a.name, a.points,
-                                                        req.sweep.front().name, req.sweep.front().points),
-                         exit_usage);
+        throw usage_error("--sweep", fmt::format("swept parameters advance together: '{}' has {} points, '{}' has {}", a.name, a.points,
+                                                        req.sweep.front().name, req.sweep.front().points));
       result.parameter_names.push_back(a.name);
     }
     for (int k = 0; k < req.sweep.front().points; ++k) {
@@ -195,10 +192,10 @@ StudyResult run_study(const StudyRequest& req, std::ostream& err) {
   }
   for (const auto& name : result.parameter_names) {
     bool plain = std::any_of(base.parameters.begin(), base.parameters.end(), [&](const Parameter& p) { return p.name == name; });
-    if (!plain) throw ModelError({"--draw", 0, 0}, fmt::format("cannot vary '{}': it is not a parameter with a value in {}", name, base.file), exit_usage);
+    if (!plain) throw usage_error("--draw", fmt::format("cannot vary '{}': it is not a parameter with a value in {}", name, base.file));
   }
   for (const auto& s : req.statistics) result.statistic_labels.push_back(s.label);
-  if (req.statistics.empty()) throw ModelError({"--stat", 0, 0}, "a study needs at least one --stat (peak:OUTPUT, rms:OUTPUT or f1)", exit_usage);
+  if (req.statistics.empty()) throw usage_error("--stat", "a study needs at least one --stat (peak:OUTPUT, rms:OUTPUT or f1)");
 
   // One derivation, check and program per topology (the `when` conditions at each point).
   TopologyCache cache(base, !sim.skip_check);
@@ -234,7 +231,7 @@ StudyResult run_study(const StudyRequest& req, std::ostream& err) {
         auto fi = std::find(forces.begin(), forces.end(), st.output);
         if (ci != coords.end()) plan.statistic_sources.push_back({static_cast<int>(ci - coords.begin()), -1});
         else if (fi != forces.end()) plan.statistic_sources.push_back({-1, static_cast<int>(fi - forces.begin())});
-        else throw ModelError({"--stat", 0, 0}, fmt::format("'{}' is neither a coordinate nor an interaction force of {}", st.output, base.file), exit_usage);
+        else throw usage_error("--stat", fmt::format("'{}' is neither a coordinate nor an interaction force of {}", st.output, base.file));
       }
       plans.emplace(p.topology, std::move(plan));
     } catch (const ModelError& e) {
@@ -269,7 +266,7 @@ StudyResult run_study(const StudyRequest& req, std::ostream& err) {
       std::vector<double> values = plan.program->defaults;
       for (size_t j = 0; j < p.values.size(); ++j) values[static_cast<size_t>(plan.parameter_slots[j])] = p.values[j];
       rt::InterpretedModel model(plan.program, values);
-      if (!model.valid()) throw fail("the mass matrix is not positive definite, or a matrix entry is not finite, at these values", 6);
+      if (!model.valid()) throw fail("the mass matrix is not positive definite, or a matrix entry is not finite, at these values", exit_run_failed);
       rt::SimulationProblem problem;
       problem.A = model.A();
       problem.B = model.B();
@@ -278,7 +275,7 @@ StudyResult run_study(const StudyRequest& req, std::ostream& err) {
       rt::SimulationOptions o = scenario_options(sim, sc, *c);
       o.output_every = 1;  // statistics over every step
       rt::SimulationResult run = rt::simulate(problem, o);
-      if (run.status != rt::StepStatus::ok) throw fail(run.message, 6);
+      if (run.status != rt::StepStatus::ok) throw fail(run.message, exit_run_failed);
       result.statistics[static_cast<size_t>(k)] = point_statistics(req, plan, model, run);
     } catch (const ModelError& e) {
       std::lock_guard<std::mutex> lock(failure_mutex);
@@ -305,85 +302,6 @@ StudyResult run_study(const StudyRequest& req, std::ostream& err) {
     result.summaries.push_back(rt::summarize(column));
   }
   return result;
-}
-
-namespace {
-
-std::string samples_csv(const StudyResult& r) {
-  std::string out = "point";
-  for (const auto& n : r.parameter_names) out += "," + n;
-  for (const auto& l : r.statistic_labels) out += "," + l;
-  out += "\n";
-  for (size_t k = 0; k < r.parameters.size(); ++k) {
-    out += fmt::format("{}", k + 1);
-    for (double v : r.parameters[k]) out += fmt::format(",{}", v);  // shortest text that reads back exactly
-    for (double v : r.statistics[k]) out += fmt::format(",{:.10g}", v);
-    out += "\n";
-  }
-  return out;
-}
-
-std::string summary_csv(const StudyResult& r) {
-  std::string out = "statistic,mean,std,min,p5,p50,p95,max\n";
-  for (size_t s = 0; s < r.summaries.size(); ++s) {
-    const rt::Summary& m = r.summaries[s];
-    out += fmt::format("{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", r.statistic_labels[s], m.mean, m.std, m.min, m.p5,
-                       m.p50, m.p95, m.max);
-  }
-  return out;
-}
-
-// One histogram panel per statistic, 20 equal bins between its extremes, drawn as steps.
-std::string histogram_svg(const Model& model, const StudyResult& r) {
-  rt::Figure fig;
-  fig.title = fmt::format("{} [{}]: {} points", model.name, r.case_name, r.parameters.size());
-  for (size_t s = 0; s < r.summaries.size(); ++s) {
-    const rt::Summary& m = r.summaries[s];
-    const int bins = 20;
-    double lo = m.min, hi = m.max > m.min ? m.max : m.min + 1;
-    std::vector<int> count(bins, 0);
-    for (const auto& row : r.statistics)
-      count[static_cast<size_t>(std::clamp(static_cast<int>((row[s] - lo) / (hi - lo) * bins), 0, bins - 1))]++;
-    rt::Panel panel;
-    panel.title = fmt::format("{}: mean {:.4g}, std {:.3g}, p5 {:.4g}, p95 {:.4g}", r.statistic_labels[s], m.mean, m.std, m.p5, m.p95);
-    panel.x_label = r.statistic_labels[s];
-    panel.y_label = "points";
-    rt::Series steps{"count", {}, {}, ""};
-    for (int b = 0; b < bins; ++b) {
-      double x0 = lo + (hi - lo) * b / bins, x1 = lo + (hi - lo) * (b + 1) / bins;
-      steps.x.insert(steps.x.end(), {x0, x1});
-      steps.y.insert(steps.y.end(), {static_cast<double>(count[static_cast<size_t>(b)]), static_cast<double>(count[static_cast<size_t>(b)])});
-    }
-    panel.series.push_back(std::move(steps));
-    fig.panels.push_back(std::move(panel));
-  }
-  return rt::render_svg(fig);
-}
-
-}  // namespace
-
-int study_command(const StudyRequest& req, std::ostream& out, std::ostream& err) {
-  StudyResult r;
-  try {
-    r = run_study(req, err);
-  } catch (const ExitQuietly& e) {
-    return e.code;
-  }
-  if (!Ranks::world().root()) return exit_ok;  // rank 0 writes
-  Model base = load_model(req.simulate.model_path);
-  std::filesystem::path dir = req.simulate.output_dir;
-  // Rendered first, written at the end: a failure leaves no partial set of files.
-  std::vector<std::pair<std::filesystem::path, std::string>> files = {
-      {dir / "samples.csv", samples_csv(r)}, {dir / "summary.csv", summary_csv(r)}, {dir / "histogram.svg", histogram_svg(base, r)}};
-  for (const auto& [path, text] : files) write_file_atomically(path, text);
-  out << fmt::format("eomc study {} [{}]: {} points\n", base.file, r.case_name, r.parameters.size());
-  out << fmt::format("{:<28} {:>14} {:>12} {:>14} {:>14} {:>14}\n", "statistic", "mean", "std", "p5", "p50", "p95");
-  for (size_t s = 0; s < r.summaries.size(); ++s) {
-    const rt::Summary& m = r.summaries[s];
-    out << fmt::format("{:<28} {:>14.6g} {:>12.4g} {:>14.6g} {:>14.6g} {:>14.6g}\n", r.statistic_labels[s], m.mean, m.std, m.p5, m.p50, m.p95);
-  }
-  out << fmt::format("-> {}, {}, {}\n", (dir / "samples.csv").string(), (dir / "summary.csv").string(), (dir / "histogram.svg").string());
-  return exit_ok;
 }
 
 }  // namespace eomc

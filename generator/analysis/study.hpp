@@ -1,4 +1,4 @@
-// eomc simulate --samples / --sweep: a study of one scenario case over many parameter points
+// Studies (eomc simulate --samples / --sweep): a study of one scenario case over many parameter points
 // (Monte Carlo draws or a grid) without re-deriving: the model is derived and checked once per
 // topology, compiled to a model program, and every point is evaluated and integrated
 // numerically, on all cores. A point's result depends only on its parameters (and the seed),
@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "commands/simulate_command.hpp"
-#include "commands/sweep.hpp"
+#include "analysis/simulation.hpp"
+#include "analysis/sweep.hpp"
 #include "eomc/statistics.hpp"
 
 namespace eomc {
@@ -54,18 +54,8 @@ struct StudyResult {
   size_t topologies = 0;
 };
 
-// Thrown on the MPI ranks that do not own the failing point: exit with the owner's code.
-struct ExitQuietly {
-  int code;
-};
-
 // Runs the study; a failing point stops it with a ModelError naming the point and its values.
 // Under MPI, only rank 0's result holds every point's statistics.
 StudyResult run_study(const StudyRequest& req, std::ostream& err);
-
-// The files: DIR/samples.csv (point, parameters, statistics), DIR/summary.csv (per statistic:
-// mean, std, min, p5, p50, p95, max) and DIR/histogram.svg, written only when every point
-// succeeded.
-int study_command(const StudyRequest& req, std::ostream& out, std::ostream& err);
 
 }  // namespace eomc

@@ -1,5 +1,5 @@
 // Road file loading: ISO 8608 classes converted to the model's length unit, PSD tables, wheels.
-#include "commands/road_file.hpp"
+#include "analysis/road_file.hpp"
 
 #include <algorithm>
 #include <cmath>

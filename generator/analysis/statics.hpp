@@ -1,4 +1,4 @@
-// eomc statics: the static equilibrium under gravity, with the force laws (a contact's preload
+// Statics: the static equilibrium under gravity, with the force laws (a contact's preload
 // comes from it): every coordinate's static deflection from the unstressed reference, every
 // interaction force (springs, sections, joints) and every contact's load.
 #pragma once
@@ -17,7 +17,7 @@
 namespace eomc {
 
 struct StaticsRequest {
-  std::string model_path, format = "table", output;
+  std::string model_path;
   std::map<std::string, GiNaC::numeric> overrides;
   bool skip_check = false;
 };
@@ -36,7 +36,22 @@ struct Equilibrium {
 };
 Equilibrium equilibrium_of(const Derivation& d);
 
-// Runs the command; returns the exit code.
-int run_statics(const StaticsRequest& request, std::ostream& out, std::ostream& err);
+// One line of the equilibrium: kind is "coordinate" (static deflection), "force" (an
+// interaction force or moment of the Newton-Euler route), "contact" (a contact's load,
+// compression positive) or "tension" (a nonlinear spring's tension).
+struct StaticsRow {
+  std::string kind, name;
+  double value;
+  std::string note;
+};
+
+struct StaticsReport {
+  std::string model_name;
+  bool gravity = false;
+  bool nonlinear = false;  // false: no gravity and no force laws, the equilibrium is the reference (no rows)
+  std::vector<StaticsRow> rows;
+};
+// Derives (checked by both routes unless skipped) and solves the equilibrium.
+StaticsReport run_statics(const StaticsRequest& request, std::ostream& err);
 
 }  // namespace eomc

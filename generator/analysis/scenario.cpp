@@ -1,5 +1,5 @@
 // Scenario loading and compilation of time inputs.
-#include "commands/scenario.hpp"
+#include "analysis/scenario.hpp"
 
 #include <filesystem>
 #include <fstream>

@@ -1,5 +1,5 @@
 // One process, or MPI's ranks when eomc was built with MPI and launched by mpirun.
-#include "commands/ranks.hpp"
+#include "analysis/ranks.hpp"
 
 #include <climits>
 #include <cstdlib>

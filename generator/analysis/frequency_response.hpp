@@ -1,4 +1,4 @@
-// eomc frf: complex frequency responses H(j w) from named inputs to named outputs of a derived model.
+// Frequency response: complex responses H(j w) from named inputs to named outputs of a derived model.
 #pragma once
 
 #include <map>
@@ -32,19 +32,27 @@ std::vector<double> natural_frequencies_hz(const Derivation& d);
 std::vector<double> checked_grid(double from, double to, int points, bool log);
 
 struct FrfRequest {
-  std::string model_path, scenario_path, output_dir;
+  std::string model_path, scenario_path;  // scenario: one response per case (optional)
   std::map<std::string, GiNaC::numeric> overrides;
   std::vector<std::string> inputs, outputs;
   double from = 0, to = 0;
   int points = 200;
   bool log = false;     // log-spaced frequencies
-  bool linear = false;  // Bode magnitude linear instead of dB
   bool skip_check = false;
 };
 
-// Runs per scenario case (or once): prints the peak of every pair, writes DIR/frf[_case].csv,
-// .json and .svg (only after every case succeeded). Frequencies at which the dynamic stiffness
-// is singular are left out of the files, named on stderr and in the JSON.
-int frf_command(const FrfRequest& req, std::ostream& out, std::ostream& err);
+// One case's responses: the frequency model, H at every grid frequency (points where the
+// dynamic stiffness is singular flagged, not dropped) and the undamped natural frequencies.
+struct FrfCase {
+  std::string name;  // the scenario case, empty without a scenario
+  size_t coordinates = 0;
+  rt::FrequencyModel model;
+  std::vector<rt::FrequencyPoint> points;
+  std::vector<double> natural_hz;
+};
+
+// Per scenario case (or once): derived, checked unless skipped, evaluated on the grid. A
+// singular frequency is named on `err` with the nearest natural frequency.
+std::vector<FrfCase> run_frf(const FrfRequest& req, std::ostream& err);
 
 }  // namespace eomc

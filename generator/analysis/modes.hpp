@@ -1,4 +1,4 @@
-// eomc modes: natural frequencies, damping ratios, mode shapes and energy shares of a model.
+// Modal analysis: natural frequencies, damping ratios, mode shapes and energy shares of a model.
 #pragma once
 
 #include <map>
@@ -14,7 +14,7 @@
 namespace eomc {
 
 struct ModesRequest {
-  std::string model_path, scenario_path, output_dir;
+  std::string model_path, scenario_path;  // scenario: one analysis per case (optional)
   std::map<std::string, GiNaC::numeric> overrides;
   double zero_tolerance = 1e-10;
   bool skip_check = false;
@@ -34,10 +34,8 @@ ModesReport analyse_modes(const Derivation& d, double zero_tolerance);
 // The same at other parameter values of the derivation's topology (a study point).
 ModesReport analyse_modes(const Derivation& d, const SolvedSystem& solved, const GiNaC::exmap& values, double zero_tolerance);
 
-// The table printed by the command.
-std::string format_modes(const Model& model, const ModesReport& r);
-
-// Runs per scenario case (or once), prints tables, writes CSV and JSON when -o is given.
-int modes_command(const ModesRequest& req, std::ostream& out, std::ostream& err);
+// Every case of the request's scenario (or one unnamed case without one): derived, checked by
+// both routes unless skipped, analysed. Sanity warnings and the skip-check warning go to `err`.
+std::vector<ModesReport> run_modes(const ModesRequest& req, std::ostream& err);
 
 }  // namespace eomc

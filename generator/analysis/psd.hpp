@@ -1,4 +1,4 @@
-// eomc psd: response PSDs and RMS values of a model driven over a random road at a speed, with
+// Road response spectra: response PSDs and RMS values of a model driven over a random road at a speed, with
 // ISO 2631-1 weighted ride-comfort values.
 #pragma once
 
@@ -9,7 +9,7 @@
 
 #include <ginac/ginac.h>
 
-#include "commands/road_file.hpp"
+#include "analysis/road_file.hpp"
 #include "derive/pipeline.hpp"
 #include "eomc/comfort_weighting.hpp"
 #include "eomc/road_spectrum.hpp"
@@ -29,7 +29,7 @@ struct ComfortAxis {
 ComfortAxis parse_comfort(const std::string& text);
 
 struct PsdRequest {
-  std::string model_path, road_path, output_dir;
+  std::string model_path, road_path;
   std::map<std::string, GiNaC::numeric> overrides;
   std::vector<std::string> outputs;
   std::vector<std::string> comfort;  // "NAME=AXIS"
@@ -56,8 +56,5 @@ struct PsdRun {
 
 // Derives, checks (unless skipped) and computes; throws ModelError for bad input; writes nothing.
 PsdRun run_psd(const PsdRequest& req, std::ostream& err);
-
-// The command: runs, prints the RMS table, writes DIR/psd.csv, psd.json, psd.svg.
-int psd_command(const PsdRequest& req, std::ostream& out, std::ostream& err);
 
 }  // namespace eomc

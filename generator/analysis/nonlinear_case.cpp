@@ -2,9 +2,9 @@
 // located, or stepped across and said so) on the interpreted model from its static equilibrium.
 #include <fmt/format.h>
 
-#include "commands/section_stresses.hpp"
-#include "commands/simulate_command.hpp"
-#include "commands/statics_command.hpp"
+#include "analysis/section_stresses.hpp"
+#include "analysis/simulation.hpp"
+#include "analysis/statics.hpp"
 #include "eomc/force_law_model.hpp"
 #include "eomc/nonlinear_simulation.hpp"
 #include "model/model_error.hpp"
@@ -52,7 +52,7 @@ CaseRun run_nonlinear_case(const SimulateRequest& req, const Scenario& sc, const
   if (compiled) run.method += ", emitted solver";
   rt::NonlinearResult r = rt::simulate_nonlinear(model, p, o);
   if (r.status != rt::NonlinearStatus::ok)
-    throw ModelError({sc.file, c.loc.line, c.loc.column}, fmt::format("case '{}': {}", c.name, r.message), 6);
+    throw ModelError({sc.file, c.loc.line, c.loc.column}, fmt::format("case '{}': {}", c.name, r.message), exit_run_failed);
 
   // Columns: coordinates (deviations), interaction forces (totals), then each contact's state.
   std::vector<int> out_index;  // >= 0: coordinate; < 0: -(1 + model output)

@@ -1,0 +1,261 @@
+// Simulation of a scenario: derive and check per case, integrate linear cases on the runtime (the
+// nonlinear ones in nonlinear_case.cpp), collect the output rows.
+#include "analysis/simulation.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "check/check_derivation.hpp"
+#include "check/sanity_checks.hpp"
+#include "analysis/compile_model.hpp"
+#include "analysis/road_file.hpp"
+#include "analysis/scenario.hpp"
+#include "analysis/statics.hpp"
+#include "derive/pipeline.hpp"
+#include "derive/solve.hpp"
+#include "model/load_model.hpp"
+#include "model/model_error.hpp"
+
+namespace eomc {
+
+void set_scenario_inputs(rt::SimulationProblem& p, const Scenario& sc, const CompiledInputs& inputs,
+                         const std::vector<std::string>& coordinates, std::shared_ptr<const rt::RoadSynthesis> road) {
+  const Eigen::Index n = static_cast<Eigen::Index>(coordinates.size());
+  p.inputs = [progs = inputs.programs, road](double t, Eigen::VectorXd& u) {
+    for (size_t k = 0; k < progs.size(); ++k) u[static_cast<Eigen::Index>(k)] = progs[k](t);
+    if (road) road->add_inputs(t, u);
+  };
+  p.breakpoints = inputs.breakpoints;
+  for (size_t k = 0; k < inputs.programs.size(); ++k)
+    if (!inputs.programs[k].code.empty()) p.active_inputs.push_back(static_cast<int>(k));
+  if (road)
+    for (const auto& w : road->wheels) p.active_inputs.insert(p.active_inputs.end(), {w.y_column, w.ydot_column});
+  std::sort(p.active_inputs.begin(), p.active_inputs.end());
+  p.active_inputs.erase(std::unique(p.active_inputs.begin(), p.active_inputs.end()), p.active_inputs.end());
+  if (p.active_inputs.empty()) p.active_inputs.push_back(0);  // keep the driver's input size
+  p.x0 = Eigen::VectorXd::Zero(2 * n);
+  for (const auto& [name, value] : sc.initial) {
+    bool rate = name.ends_with("_dot");
+    std::string base_name = rate ? name.substr(0, name.size() - 4) : name;
+    auto it = std::find(coordinates.begin(), coordinates.end(), base_name);
+    p.x0[(it - coordinates.begin()) + (rate ? n : 0)] = to_double(exact_rational(value));
+  }
+  p.t0 = 0;
+  p.t1 = sc.duration;
+}
+
+rt::SimulationOptions scenario_options(const SimulateRequest& req, const Scenario& sc, const ScenarioCase& c) {
+  rt::SimulationOptions o;
+  std::string method = !req.method.empty() ? req.method : c.method ? *c.method : sc.method;
+  if (!rt::parse_method(method, o.method))
+    throw ModelError(c.loc, fmt::format("unknown method '{}' (rkg, rk4, dopri5, exponential)", method));
+  o.h = req.step > 0 ? req.step : c.step ? *c.step : sc.step;
+  o.output_every = sc.output_every;
+  o.rtol = req.rtol > 0 ? req.rtol : sc.rtol;
+  o.atol = req.atol > 0 ? req.atol : sc.atol;
+  return o;
+}
+
+std::map<std::string, GiNaC::numeric> case_overrides(const SimulateRequest& req, const ScenarioCase& c) {
+  return case_parameters(c, req.overrides);
+}
+
+rt::RoadSynthesis synthesize_scenario_road(const Scenario& sc, const Derivation& d) {
+  const ScenarioRoad& sr = *sc.road;
+  RoadFile file = load_road(sr.file, *d.model, *d.symbols);
+  rt::RoadExcitation ex;
+  ex.psd = file.psd;
+  ex.coherence = file.coherence;
+  ex.speed = sr.speed;
+  const auto& names = d.symbols->road_names();
+  std::vector<std::pair<int, int>> columns;
+  for (size_t k = 0; k < file.wheels.size(); ++k) {
+    const RoadWheel& w = file.wheels[k];
+    for (const auto& in : sc.inputs)
+      if (in.name == w.input)
+        throw ModelError(in.loc, fmt::format("input '{}' is also a wheel of the [road] ({}): give it one source", in.name, sr.file));
+    const int col = static_cast<int>(std::find(names.begin(), names.end(), w.input) - names.begin());
+    columns.push_back({col, static_cast<int>(names.size()) + col});
+    ex.wheels.push_back({static_cast<int>(k), w.track, w.distance});
+  }
+  return rt::synthesize_road(ex, columns, sr.from, sr.to, sr.harmonics, sr.seed);
+}
+
+std::vector<CaseRun> run_scenario(const SimulateRequest& req, std::ostream& err) {
+  Model base = load_model(req.model_path);
+  return run_scenario(req, base, load_scenario(req.scenario_path, base), err);
+}
+
+std::vector<CaseRun> run_scenario(const SimulateRequest& req, const Model& base, const Scenario& sc, std::ostream& err) {
+  std::vector<CaseRun> runs;
+  std::shared_ptr<rt::GeneratedModel> compiled;
+  std::map<std::string, double> compiled_values;  // what the compiled model holds now
+  std::shared_ptr<rt::NonlinearModel> compiled_nonlinear;
+  if (req.compile) {
+    Derivation defaults = derive_model(base);
+    if (defaults.nonlinear && defaults.symbols->has_nonlinear_elements())
+      compiled_nonlinear = compile_and_load_nonlinear(defaults, req.model_path, base.source_text, err);
+    else
+      compiled = compile_and_load(defaults, req.model_path, base.source_text, err);
+    GiNaC::exmap values = defaults.symbols->parameter_values();
+    for (const auto& p : base.parameters) compiled_values[p.name] = to_double(values.at(defaults.symbols->named(p.name)));
+  }
+  for (const ScenarioCase& c : sc.cases) {
+    if (!req.only_case.empty() && c.name != req.only_case) continue;
+    Derivation d = derive_model(base, case_overrides(req, c));
+    std::ostringstream warnings;
+    report_sanity_warnings(d, warnings);
+    if (!warnings.str().empty()) err << fmt::format("eomc simulate [{}]:\n", c.name) << warnings.str();
+    if (!req.skip_check) require_identical_routes(d, 2);
+    const bool linearized = c.linearized.value_or(sc.linearized);
+    if (d.nonlinear && d.symbols->has_nonlinear_elements() && !linearized) {
+      if (req.compile && !compiled_nonlinear)
+        throw unsupported(c.loc, fmt::format("case '{}': linearized = false with --compile on a model compiled linear", c.name));
+      std::shared_ptr<const rt::RoadSynthesis> road;
+      if (sc.road) road = std::make_shared<rt::RoadSynthesis>(synthesize_scenario_road(sc, d));
+      if (compiled_nonlinear) {
+        // The emitted solver at this case's parameters (each set updates its matrices and laws).
+        auto* laws = dynamic_cast<rt::ForceLawModel*>(compiled_nonlinear.get());
+        if (!laws) internal_bug("the emitted nonlinear solver is not a force-law model");
+        GiNaC::exmap values = d.symbols->parameter_values();
+        for (const auto& p : base.parameters) {
+          double v = to_double(values.at(d.symbols->named(p.name)));
+          if (compiled_values[p.name] == v) continue;
+          laws->set_parameter(p.name, v);
+          compiled_values[p.name] = v;
+        }
+      }
+      runs.push_back(run_nonlinear_case(req, sc, c, d, road, compiled_nonlinear.get()));
+      continue;
+    }
+    const SolvedSystem& s = d.solved;
+    const Eigen::Index n = static_cast<Eigen::Index>(s.n());
+    Eigen::MatrixXd G = to_eigen(s.G);
+    const Eigen::Index m = G.cols() - 2 * n;
+    rt::SimulationProblem p;
+    p.A = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+    p.A.topRightCorner(n, n).setIdentity();
+    p.A.bottomRows(n) = G.leftCols(2 * n);
+    p.B = Eigen::MatrixXd::Zero(2 * n, m);
+    p.B.bottomRows(n) = G.rightCols(m);
+    if (compiled) {
+      // The emitted solver: parameters set at run time (each set recomputes its constant
+      // matrices, so only the ones that change), its own constant matrices and RHS.
+      GiNaC::exmap values = d.symbols->parameter_values();
+      for (const auto& p : base.parameters) {
+        double v = to_double(values.at(d.symbols->named(p.name)));
+        if (compiled_values[p.name] == v) continue;
+        compiled->set_parameter(p.name, v);
+        compiled_values[p.name] = v;
+      }
+      p.A = compiled->A();
+      p.B = compiled->B();
+      p.rhs = [compiled](double t, const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& dx) {
+        dx.resize(x.size());
+        return compiled->rhs(t, x.data(), u.data(), dx.data());
+      };
+    }
+    std::shared_ptr<const rt::RoadSynthesis> road;
+    if (sc.road) road = std::make_shared<rt::RoadSynthesis>(synthesize_scenario_road(sc, d));
+    set_scenario_inputs(p, sc, compile_inputs(sc, *d.symbols), s.coordinates, road);
+    rt::SimulationOptions o = scenario_options(req, sc, c);
+    if (req.progress)
+      o.progress = [&err, name = c.name](double f) { err << fmt::format("\r  case {}: {:3.0f}%", name, 100 * f) << std::flush; };
+
+    // Outputs: coordinates by index, interaction forces as rows of the Newton-Euler solution.
+    CaseRun run;
+    run.name = c.name;
+    run.method = fmt::format("{} at h = {} s", rt::method_name(o.method), o.h);
+    std::vector<std::pair<int, Eigen::RowVectorXd>> outs;  // state index, or -1 with a force row over [x; v; u]
+    std::optional<SolvedInteractions> forces;
+    for (const auto& name : sc.outputs) {
+      auto it = std::find(s.coordinates.begin(), s.coordinates.end(), name);
+      if (it != s.coordinates.end()) {
+        outs.push_back({static_cast<int>(it - s.coordinates.begin()), {}});
+      } else {
+        if (!d.newton.full_system)
+          throw unsupported(sc.loc, fmt::format("output '{}': interaction forces of a model with massless coordinates", name));
+        if (!forces) forces = solve_interactions(*d.symbols, d.newton.interactions, d.symbols->parameter_values());
+        auto f = std::find(forces->unknowns.begin(), forces->unknowns.begin() + static_cast<long>(forces->n_interactions), name);
+        if (f == forces->unknowns.begin() + static_cast<long>(forces->n_interactions))
+          throw ModelError(sc.loc, fmt::format("output '{}' is neither a coordinate nor an interaction force of the model", name));
+        Eigen::MatrixXd Z = to_eigen(forces->Z);
+        outs.push_back({-1, Z.row(f - forces->unknowns.begin())});
+      }
+      run.columns.push_back(name);
+    }
+    // A model under gravity reports its forces in total, as its nonlinear runs do: the static
+    // forces (eomc statics) plus the dynamic ones about the equilibrium.
+    std::vector<double> static_force(outs.size(), 0.0);
+    std::vector<std::string> total_names;  // a model under gravity: its interactions in total
+    Eigen::VectorXd z_static;
+    if (d.nonlinear) {
+      const Equilibrium eq = equilibrium_of(d);
+      const rt::ForceLawModel& model = *eq.model;
+      const std::vector<double>& z = eq.outputs;
+      z_static.resize(model.linear_part().n_outputs());
+      for (int j = 0; j < model.linear_part().n_outputs(); ++j) {
+        z_static(j) = z[static_cast<size_t>(j)];
+        total_names.push_back(model.output_name(j));
+      }
+      for (size_t k = 0; k < outs.size(); ++k)
+        for (int j = 0; outs[k].first < 0 && j < model.n_outputs(); ++j)
+          if (run.columns[k] == model.output_name(j)) static_force[k] = z[static_cast<size_t>(j)];
+    }
+    std::optional<StressOutputs> stresses;
+    Eigen::MatrixXd Z_total;  // rows of the interactions over w, for stresses in total
+    if (req.stresses || sc.stresses) {
+      const SourceLoc asked_at = sc.stresses ? sc.stresses_loc : SourceLoc{base.file, 0, 0};
+      if (!d.newton.full_system) throw unsupported(asked_at, "stresses of a model with massless coordinates");
+      if (!forces) forces = solve_interactions(*d.symbols, d.newton.interactions, d.symbols->parameter_values());
+      if (d.nonlinear) {
+        stresses = stress_outputs(d, interactions_as_values(total_names), asked_at);
+        Z_total = to_eigen(forces->Z).topRows(static_cast<Eigen::Index>(total_names.size()));
+      } else {
+        stresses = stress_outputs(d, *forces, asked_at);
+      }
+      for (auto& col : stresses->columns()) run.columns.push_back(std::move(col));
+    }
+    // The fixed-step methods record every step for the plot; the CSV keeps every
+    // output_every-th as before (the same steps: recording does not change the stepping).
+    const bool every_step = o.method != rt::Method::dopri5;
+    const int keep_every = o.output_every;
+    if (every_step) o.output_every = 1;
+    run.result = rt::simulate(p, o);
+    if (req.progress) err << "\n";
+    if (run.result.status != rt::StepStatus::ok)
+      throw ModelError({sc.file, c.loc.line, c.loc.column}, fmt::format("case '{}': {}", c.name, run.result.message), exit_run_failed);
+    if (every_step) run.coordinates = s.coordinates;
+    for (size_t i = 0; i < run.result.samples.size(); ++i) {
+      const auto& smp = run.result.samples[i];
+      if (every_step) {
+        std::vector<double> step{smp.t};
+        step.insert(step.end(), smp.x.data(), smp.x.data() + n);
+        run.trace.push_back(std::move(step));
+        if (i % static_cast<size_t>(keep_every) != 0 && i + 1 != run.result.samples.size()) continue;
+      }
+      std::vector<double> row{smp.t};
+      Eigen::VectorXd w(2 * n + m);
+      w << smp.x, smp.u;
+      for (size_t k = 0; k < outs.size(); ++k)
+        row.push_back(outs[k].first >= 0 ? smp.x[outs[k].first] : static_force[k] + outs[k].second.dot(w));
+      if (stresses) stresses->append(d.nonlinear ? Eigen::VectorXd(z_static + Z_total * w) : w, row);
+      run.rows.push_back(std::move(row));
+    }
+    if (stresses) {
+      run.stress_unit = stresses->unit;
+      run.peak_stresses = peak_stresses(*stresses, run.columns, run.rows);
+    }
+    runs.push_back(std::move(run));
+  }
+  if (runs.empty()) throw ModelError({sc.file, 0, 0}, fmt::format("no case named '{}'", req.only_case), exit_usage);
+  return runs;
+}
+
+}  // namespace eomc

@@ -19,6 +19,7 @@
 #include "analysis/statics.hpp"
 #include "derive/pipeline.hpp"
 #include "derive/solve.hpp"
+#include "eomc/state_space.hpp"
 #include "model/load_model.hpp"
 #include "model/model_error.hpp"
 
@@ -139,11 +140,7 @@ std::vector<CaseRun> run_scenario(const SimulateRequest& req, const Model& base,
     Eigen::MatrixXd G = to_eigen(s.G);
     const Eigen::Index m = G.cols() - 2 * n;
     rt::SimulationProblem p;
-    p.A = Eigen::MatrixXd::Zero(2 * n, 2 * n);
-    p.A.topRightCorner(n, n).setIdentity();
-    p.A.bottomRows(n) = G.leftCols(2 * n);
-    p.B = Eigen::MatrixXd::Zero(2 * n, m);
-    p.B.bottomRows(n) = G.rightCols(m);
+    rt::companion_form(G, p.A, p.B);
     if (compiled) {
       // The emitted solver: parameters set at run time (each set recomputes its constant
       // matrices, so only the ones that change), its own constant matrices and RHS.

@@ -13,13 +13,7 @@ namespace eomc {
 namespace {
 
 SolvedSystem solve_at(const Derivation& d, const GiNaC::exmap& values) {
-  std::vector<SourceLoc> locs;
-  std::vector<bool> massless;
-  for (const auto& c : d.model->coordinates) {
-    locs.push_back(c.loc);
-    massless.push_back(c.massless);
-  }
-  return solve_accelerations(d.lagrange, values, SourceLoc{d.model->file, 0, 0}, locs, massless);
+  return solve_accelerations(d.lagrange, *d.model, values);
 }
 
 }  // namespace

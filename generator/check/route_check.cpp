@@ -236,15 +236,13 @@ CheckReport check_routes(const SymbolTable& symbols, const Kinematics& kin, cons
   }
 
   // G at random rational points: M^-1 [...] against Gauss-Jordan of the interaction system.
-  std::vector<bool> massless;
-  for (const auto& c : symbols.model().coordinates) massless.push_back(c.massless);
   rep.full_system = newton.full_system;
   for (int p = 0; p < points; ++p) {
     GiNaC::exmap values = random_parameter_point(symbols, p);
-    SolvedSystem gl = solve_accelerations(lagrange, values, {symbols.model().file, 0, 0}, {}, massless);
+    SolvedSystem gl = solve_accelerations(lagrange, symbols.model(), values);
     // The whole interaction system by Gauss-Jordan where it exists; else the projected system.
     const GiNaC::matrix gn = newton.full_system ? solve_interaction_accelerations(symbols, newton.interactions, values)
-                                                : solve_accelerations(newton.system, values, {symbols.model().file, 0, 0}, {}, massless).G;
+                                                : solve_accelerations(newton.system, symbols.model(), values).G;
     ++rep.points;
     for (unsigned i = 0; i < gl.G.rows(); ++i)
       for (unsigned j = 0; j < gl.G.cols(); ++j) {

@@ -163,11 +163,4 @@ RationalMatrix to_rational(const GiNaC::matrix& m) {
   return out;
 }
 
-GiNaC::matrix to_matrix(const RationalMatrix& m) {
-  GiNaC::matrix out(m.size(), m.empty() ? 0 : m[0].size());
-  for (size_t i = 0; i < m.size(); ++i)
-    for (size_t j = 0; j < m[i].size(); ++j) out(i, j) = m[i][j];
-  return out;
-}
-
 }  // namespace eomc

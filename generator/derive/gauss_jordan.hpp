@@ -27,8 +27,7 @@ std::optional<std::vector<SparseRationalRow>> sparse_gauss_jordan_solve(const st
                                                                          const std::vector<SparseRationalRow>& H,
                                                                          size_t* singular_column = nullptr);
 
-// A numeric GiNaC matrix (entries exact numbers) as a RationalMatrix, and back.
+// A numeric GiNaC matrix (entries exact numbers) as a RationalMatrix.
 RationalMatrix to_rational(const GiNaC::matrix& m);
-GiNaC::matrix to_matrix(const RationalMatrix& m);
 
 }  // namespace eomc

@@ -310,8 +310,4 @@ LinearSystem lagrange_equations(const SymbolTable& s, const ex& T, const ex& V, 
   return sys;
 }
 
-LinearSystem derive_lagrange(const SymbolTable& symbols, const Kinematics& kin) {
-  return lagrange_equations(symbols, lagrange_energies(symbols, kin));
-}
-
 }  // namespace eomc

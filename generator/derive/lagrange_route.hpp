@@ -50,7 +50,4 @@ GiNaC::ex torsion_stiffness(const SymbolTable& symbols, const Torsion& t, const 
 // The 4x4 stiffness of a two-node shear-corrected beam (shuttle report Appendix A).
 GiNaC::matrix beam2_stiffness(const SymbolTable& symbols, const Beam2& b, const std::string& who);
 
-// Both steps.
-LinearSystem derive_lagrange(const SymbolTable& symbols, const Kinematics& kin);
-
 }  // namespace eomc

@@ -63,7 +63,6 @@ class NewtonEulerBuilder {
   void guides();
   std::vector<ex> generalized(const std::string& body, const Vec3& r, const Vec3& f, const Vec3& m) const;
   static void accumulate(std::vector<ex>& into, const std::vector<ex>& q);
-  LinearSystem from_generalized_force(const std::vector<ex>& Q) const;
   static LinearSystem generalized_force_system(const SymbolTable& s, const std::vector<ex>& Q);
   LinearSystem empty_system() const;
   void add_part(const char* kind, const std::string& name, const std::vector<ex>& Q);

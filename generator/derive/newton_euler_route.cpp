@@ -110,11 +110,6 @@ void NewtonEulerBuilder::accumulate(std::vector<ex>& into, const std::vector<ex>
     if (!q[i].is_zero()) into[i] += q[i];
 }
 
-// Part of the projected system from a generalized force linear in q, q', y, y', F.
-LinearSystem NewtonEulerBuilder::from_generalized_force(const std::vector<ex>& Q) const {
-  return generalized_force_system(sym_, Q);
-}
-
 LinearSystem NewtonEulerBuilder::generalized_force_system(const SymbolTable& s, const std::vector<ex>& Q) {
   LinearSystem ls = zero_system("Newton-Euler", s.coordinate_names(), s.road_names(), s.load_names());
   SystemColumns columns(s, ls);  // K = -dQ/dq, C = -dQ/dq', B = dQ/d(input)

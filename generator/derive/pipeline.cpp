@@ -43,13 +43,7 @@ Derivation derive_model(Model model, const std::map<std::string, GiNaC::numeric>
     if (d.newton.full_system) d.newton.interactions = linearize(nl->newton.interactions, *d.symbols, nl->elements, nl->tangents);
     d.nonlinear = std::move(nl);
   }
-  std::vector<SourceLoc> locs;
-  std::vector<bool> massless;
-  for (const auto& c : d.model->coordinates) {
-    locs.push_back(c.loc);
-    massless.push_back(c.massless);
-  }
-  d.solved = solve_accelerations(d.lagrange, d.symbols->parameter_values(), SourceLoc{d.model->file, 0, 0}, locs, massless);
+  d.solved = solve_accelerations(d.lagrange, *d.model, d.symbols->parameter_values());
   if (!nonlinear) d.newton = derive_newton_euler(*d.symbols, *d.kinematics);
   return d;
 }

@@ -134,6 +134,16 @@ void condense(SolvedSystem& s, const std::vector<bool>& massless, const std::vec
 
 }  // namespace
 
+SolvedSystem solve_accelerations(const LinearSystem& sys, const Model& model, const GiNaC::exmap& values) {
+  std::vector<SourceLoc> locs;
+  std::vector<bool> massless;
+  for (const auto& c : model.coordinates) {
+    locs.push_back(c.loc);
+    massless.push_back(c.massless);
+  }
+  return solve_accelerations(sys, values, SourceLoc{model.file, 0, 0}, locs, massless);
+}
+
 SolvedSystem solve_accelerations(const LinearSystem& sys, const GiNaC::exmap& values, const SourceLoc& model_loc,
                                  const std::vector<SourceLoc>& coordinate_locs, const std::vector<bool>& massless) {
   SolvedSystem s;

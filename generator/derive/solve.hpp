@@ -19,6 +19,9 @@ namespace eomc {
 // a singular K_cc, is a model error naming the coordinates.
 SolvedSystem solve_accelerations(const LinearSystem& sys, const GiNaC::exmap& values, const SourceLoc& model_loc,
                                  const std::vector<SourceLoc>& coordinate_locs = {}, const std::vector<bool>& massless = {});
+// The same for a system of `model`: its coordinates' locations and massless flags, the model
+// file for the diagnostics.
+SolvedSystem solve_accelerations(const LinearSystem& sys, const Model& model, const GiNaC::exmap& values);
 
 // An exact numeric GiNaC value as a double, and a numeric matrix as an Eigen one.
 double to_double(const GiNaC::ex& e);

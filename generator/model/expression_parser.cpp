@@ -275,8 +275,6 @@ std::string undefined_power(const GiNaC::ex& base, const GiNaC::ex& exponent) {
   return "";
 }
 
-bool known_function_or_constant(const std::string& name) { return functions().count(name) > 0 || name == "Pi"; }
-
 bool exact_power_fits(const GiNaC::numeric& base, const GiNaC::numeric& exponent) {
   if (!base.is_rational() || !exponent.is_rational()) return true;  // floats and complex stay small
   if (base.is_zero() || base == 1 || base == -1) return true;

@@ -30,9 +30,6 @@ using NameResolver = std::function<GiNaC::ex(const std::string& name, size_t off
 // besselI0 besselI1.
 GiNaC::ex parse_expression(const ExprText& e, const std::string& what, const NameResolver& resolve);
 
-// Whether `name` is a function or constant the parser knows (such names are never symbols).
-bool known_function_or_constant(const std::string& name);
-
 // Why GiNaC would refuse to build `function(arg)` or base^exponent (it throws, and a throw from
 // its constructors leaks the half-built object: eomc checks first): "log(0)", "tan at a pole",
 // "0^0", "0 raised to a negative power"; empty when defined.

@@ -307,10 +307,4 @@ GiNaC::ex SymbolTable::without_derived(const GiNaC::ex& e) const {
 // no_pattern: the keys are symbols, looked up in the map, not matched one by one (O(n) per node).
 GiNaC::ex SymbolTable::rate_of(const GiNaC::ex& e) const { return e.subs(to_rates_, GiNaC::subs_options::no_pattern); }
 
-bool SymbolTable::is_motion_symbol(const GiNaC::ex& s) const {
-  if (!GiNaC::is_a<GiNaC::symbol>(s)) return false;
-  auto it = table_.find(GiNaC::ex_to<GiNaC::symbol>(s).get_name());
-  return it != table_.end() && it->second.kind != scope_parameters && GiNaC::ex(it->second.sym).is_equal(s);
-}
-
 }  // namespace eomc

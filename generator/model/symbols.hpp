@@ -112,9 +112,6 @@ class SymbolTable {
   GiNaC::ex rate_of(const GiNaC::ex& e) const;
   const GiNaC::exmap& to_rates() const { return to_rates_; }
 
-  // The expression's symbols that are coordinates or inputs.
-  bool is_motion_symbol(const GiNaC::ex& s) const;
-
  private:
   struct Entry {
     GiNaC::symbol sym;

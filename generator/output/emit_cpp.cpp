@@ -142,13 +142,7 @@ EmitPlan plan_emission(const Derivation& d, const std::string& banner_path, cons
 
   // Sparsity of the solved system and of the outputs, from exact solutions at two points.
   GiNaC::exmap random = random_parameter_point(s, 0);
-  std::vector<SourceLoc> locs;
-  std::vector<bool> massless;
-  for (const auto& co : m.coordinates) {
-    locs.push_back(co.loc);
-    massless.push_back(co.massless);
-  }
-  SolvedSystem at_random = solve_accelerations(d.lagrange, random, {m.file, 0, 0}, locs, massless);
+  SolvedSystem at_random = solve_accelerations(d.lagrange, m, random);
   plan.g_pattern = pattern(d.solved.G, at_random.G);
   // Outputs: the interaction forces, when the Newton-Euler route formed their system (not with
   // massless coordinates, springs without points or bonds).

@@ -53,13 +53,7 @@ class RoutesSystemView {
 
  private:
   static SolvedSystem unfolded_solution(const Derivation& d) {
-    std::vector<SourceLoc> locs;
-    std::vector<bool> massless;
-    for (const auto& c : d.model->coordinates) {
-      locs.push_back(c.loc);
-      massless.push_back(c.massless);
-    }
-    return solve_accelerations(d.nonlinear->lagrange, d.symbols->parameter_values(), {d.model->file, 0, 0}, locs, massless);
+    return solve_accelerations(d.nonlinear->lagrange, *d.model, d.symbols->parameter_values());
   }
   void swap() {
     std::swap(d_.lagrange, d_.nonlinear->lagrange);

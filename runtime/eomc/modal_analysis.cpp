@@ -6,6 +6,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "eomc/state_space.hpp"
+
 namespace eomc::rt {
 
 ModalResult modal_analysis(const Eigen::MatrixXd& M, const Eigen::MatrixXd& C, const Eigen::MatrixXd& K, double zero_tolerance) {
@@ -32,11 +34,11 @@ ModalResult modal_analysis(const Eigen::MatrixXd& M, const Eigen::MatrixXd& C, c
     r.undamped.push_back(std::move(m));
   }
   // State matrix [[0, I], [-M^-1 K, -M^-1 C]].
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * n, 2 * n);
-  A.topRightCorner(n, n).setIdentity();
+  Eigen::MatrixXd G(n, 2 * n), A, B;
   Eigen::LDLT<Eigen::MatrixXd> ldlt(M);
-  A.bottomLeftCorner(n, n) = -ldlt.solve(K);
-  A.bottomRightCorner(n, n) = -ldlt.solve(C);
+  G.leftCols(n) = -ldlt.solve(K);
+  G.rightCols(n) = -ldlt.solve(C);
+  companion_form(G, A, B);
   Eigen::EigenSolver<Eigen::MatrixXd> es(A, false);
   for (Eigen::Index i = 0; i < es.eigenvalues().size(); ++i) {
     std::complex<double> l = es.eigenvalues()[i];

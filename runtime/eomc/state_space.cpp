@@ -23,15 +23,20 @@ StateSpace state_space(Eigen::MatrixXd M, Eigen::MatrixXd C, Eigen::MatrixXd K, 
   Eigen::LDLT<Eigen::MatrixXd> ldlt(M);
   s.G = ldlt.solve(rhs);
   s.ok = ldlt.info() == Eigen::Success && ldlt.isPositive() && rhs.allFinite() && s.G.allFinite();
-  s.A = Eigen::MatrixXd::Zero(2 * n, 2 * n);
-  s.A.topRightCorner(n, n).setIdentity();
-  s.A.bottomRows(n) = s.G.leftCols(2 * n);
-  s.B = Eigen::MatrixXd::Zero(2 * n, nu);
-  s.B.bottomRows(n) = s.G.rightCols(nu);
+  companion_form(s.G, s.A, s.B);
   s.M = std::move(M);
   s.C = std::move(C);
   s.K = std::move(K);
   return s;
+}
+
+void companion_form(const Eigen::MatrixXd& G, Eigen::MatrixXd& A, Eigen::MatrixXd& B) {
+  const Eigen::Index n = G.rows(), nu = G.cols() - 2 * n;
+  A = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  A.topRightCorner(n, n).setIdentity();
+  A.bottomRows(n) = G.leftCols(2 * n);
+  B = Eigen::MatrixXd::Zero(2 * n, nu);
+  B.bottomRows(n) = G.rightCols(nu);
 }
 
 Eigen::MatrixXd solve_interaction_system(const Eigen::MatrixXd& E, const Eigen::MatrixXd& H) { return E.partialPivLu().solve(H); }

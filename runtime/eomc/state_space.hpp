@@ -22,6 +22,11 @@ struct StateSpace {
 StateSpace state_space(Eigen::MatrixXd M, Eigen::MatrixXd C, Eigen::MatrixXd K, Eigen::MatrixXd By, Eigen::MatrixXd Byd,
                        Eigen::MatrixXd BF, const std::vector<int>& dynamic, const std::vector<int>& condensed);
 
+// The first-order form of q'' = G [q; q'; u] (G of n rows): x = [q; q'], x' = A x + B u with
+// A = [0 I; G_q G_v] and B = [0; G_u]. Every linear path (emitted solvers, simulate, the modal
+// analysis's state matrix) builds its A and B here.
+void companion_form(const Eigen::MatrixXd& G, Eigen::MatrixXd& A, Eigen::MatrixXd& B);
+
 // The interaction system E z = H w (thesis eqs 97-98) solved by LU with partial pivoting.
 Eigen::MatrixXd solve_interaction_system(const Eigen::MatrixXd& E, const Eigen::MatrixXd& H);
 

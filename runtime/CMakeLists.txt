@@ -32,4 +32,7 @@ target_link_libraries(eomc_runtime PUBLIC Eigen3::Eigen fmt::fmt Threads::Thread
   SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
 set_target_properties(eomc_runtime PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME runtime)
 install(TARGETS eomc_runtime EXPORT eomc-targets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY eomc/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/eomc FILES_MATCHING PATTERN "*.hpp")
+# Every header but the two internal to the runtime (its CVODE adapter and the nonlinear
+# integrators' bookkeeping, included only by nonlinear_simulation.cpp).
+install(DIRECTORY eomc/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/eomc FILES_MATCHING PATTERN "*.hpp"
+        PATTERN "cvode_integration.hpp" EXCLUDE PATTERN "nonlinear_run.hpp" EXCLUDE)

@@ -3,32 +3,36 @@ find_package(GTest REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 include(GoogleTest)
 
+# One folder per stage and one for the runtime, as the sources; models/ holds the seed models'
+# references (the tractor, the shuttle, the tram); support/ the shared helpers and test systems,
+# data/ the shared test models and reference tables.
 add_executable(eomc_tests
-  test_loader_errors.cpp
-  test_small_models.cpp
-  test_tractor.cpp
-  test_printers.cpp
-  test_route_check.cpp
-  test_integrators.cpp
-  test_dormand_prince.cpp
-  test_svg_plot.cpp
-  test_simulate.cpp
-  test_emit.cpp
-  test_modes.cpp
-  test_shuttle.cpp
-  test_tram.cpp
-  test_conditions.cpp
-  test_sweep.cpp
-  test_study.cpp
-  test_frequency_response.cpp
-  test_force_laws.cpp
-  test_hardening.cpp
-  test_output_safety.cpp
-  test_nonlinear_simulation.cpp
-  test_section_stress.cpp
-  test_fast_paths.cpp
-  test_generated_models.cpp)
+  model/test_loader_errors.cpp
+  model/test_conditions.cpp
+  model/test_hardening.cpp
+  derive/test_small_models.cpp
+  derive/test_force_laws.cpp
+  check/test_route_check.cpp
+  output/test_printers.cpp
+  output/test_emit.cpp
+  output/test_output_safety.cpp
+  output/test_generated_models.cpp
+  analysis/test_simulate.cpp
+  analysis/test_modes.cpp
+  analysis/test_sweep.cpp
+  analysis/test_study.cpp
+  analysis/test_frequency_response.cpp
+  analysis/test_section_stress.cpp
+  runtime/test_integrators.cpp
+  runtime/test_dormand_prince.cpp
+  runtime/test_svg_plot.cpp
+  runtime/test_fast_paths.cpp
+  runtime/test_nonlinear_simulation.cpp
+  models/test_tractor.cpp
+  models/test_shuttle.cpp
+  models/test_tram.cpp)
 target_link_libraries(eomc_tests PRIVATE eomc_generator eomc_runtime eomc_model_tractor GTest::gtest_main nlohmann_json::nlohmann_json)
+target_include_directories(eomc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_definitions(eomc_tests PRIVATE
   EOMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   EOMC_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

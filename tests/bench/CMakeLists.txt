@@ -12,4 +12,4 @@ target_link_libraries(eomc_bench_frequency PRIVATE eomc_generator benchmark::ben
 target_compile_definitions(eomc_bench_frequency PRIVATE EOMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(eomc_bench_nonlinear bench_nonlinear.cpp)
 target_link_libraries(eomc_bench_nonlinear PRIVATE eomc_runtime benchmark::benchmark)
-target_include_directories(eomc_bench_nonlinear PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_include_directories(eomc_bench_nonlinear PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

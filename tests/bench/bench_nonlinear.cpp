@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "eomc/nonlinear_simulation.hpp"
-#include "nonlinear_test_models.hpp"
+#include "test_systems.hpp"
 
 namespace {
 

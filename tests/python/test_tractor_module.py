@@ -25,7 +25,7 @@ def test_solve_ivp_reproduces_the_exact_method_bump_run(paths):
     # 20 ms), case "stiff" (EI, JG x10). Tolerance 1e-8 ft on x10, x12, x3 (peak about 0.4 ft; measured
     # differences 3e-11 to 1e-10 ft):
     # DOP853 at rtol 1e-10, atol 1e-12 and the exact method (within 1e-9 of a fine reference,
-    # tests/test_simulate.cpp) are both far below it.
+    # tests/analysis/test_simulate.cpp) are both far below it.
     ref = eomc.simulate(paths["tractor"], paths["bump"], skip_check=True)["stiff"]
     assert ref["method"].startswith("exponential")
     s = tractor.System()

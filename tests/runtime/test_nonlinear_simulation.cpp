@@ -13,7 +13,7 @@
 
 #include "eomc/jacobian_check.hpp"
 #include "eomc/nonlinear_simulation.hpp"
-#include "nonlinear_test_models.hpp"
+#include "test_systems.hpp"
 
 namespace {
 

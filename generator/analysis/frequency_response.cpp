@@ -123,13 +123,21 @@ std::vector<double> natural_frequencies_hz(const Derivation& d) {
   return out;
 }
 
+void require_spectra_fit(size_t frequencies, size_t rows, size_t cols) {
+  const double values = static_cast<double>(frequencies) * static_cast<double>(rows) * static_cast<double>(cols);
+  if (values > max_spectrum_values)
+    throw usage_error("--points", fmt::format("{} frequencies x {} x {} responses are {:g} complex values; at most {:g} (fewer points, "
+                                              "outputs or inputs)", frequencies, rows, cols, values, max_spectrum_values));
+}
+
 std::vector<double> checked_grid(double from, double to, int points, bool log) {
   if (!(from > 0) || !std::isfinite(from))
     throw usage_error("--from", fmt::format("the band must start above 0 Hz, got {}", from));
   if (!(to > 0) || !std::isfinite(to)) throw usage_error("--to", fmt::format("the band must end above 0 Hz, got {}", to));
-  if (points < 1) throw usage_error("--points", fmt::format("at least one frequency, got {}", points));
-  if (!(to > from) && !(to == from && points == 1))
-    throw usage_error("--to", fmt::format("empty band: --from {} Hz is not below --to {} Hz", from, to));
+  if (points < 2) throw usage_error("--points", fmt::format("a band needs at least 2 frequencies, got {}", points));
+  if (points > max_frequency_points)
+    throw usage_error("--points", fmt::format("{} frequencies; a band may have at most {}", points, max_frequency_points));
+  if (!(to > from)) throw usage_error("--to", fmt::format("empty band: --from {} Hz is not below --to {} Hz", from, to));
   return rt::frequency_grid(from, to, points, log);
 }
 
@@ -146,6 +154,7 @@ std::vector<FrfCase> run_frf(const FrfRequest& req, std::ostream& err) {
     c.name = name;
     c.coordinates = d.solved.n();
     c.model = frequency_model(d, req.inputs, req.outputs);
+    require_spectra_fit(grid.size(), c.model.outputs.size(), c.model.inputs.size());
     c.natural_hz = natural_frequencies_hz(d);
     c.points = rt::frequency_response(c.model, grid);
     for (const auto& pt : c.points)

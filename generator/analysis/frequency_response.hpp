@@ -27,9 +27,14 @@ rt::FrequencyModel frequency_model(const Derivation& d, const std::vector<std::s
 // The undamped natural frequencies (Hz) of the derivation's elastic modes (zero modes left out).
 std::vector<double> natural_frequencies_hz(const Derivation& d);
 
-// The frequency grid with the command line's checks: 0 < from < to (from == to with one point),
-// points >= 1. Throws a usage error naming the option.
+// The frequency grid with the command line's checks: 0 < from < to, 2 <= points <=
+// max_frequency_points. Throws a usage error naming the option.
+inline constexpr int max_frequency_points = 1'000'000;
 std::vector<double> checked_grid(double from, double to, int points, bool log);
+// A response per frequency of `rows` x `cols` complex values, at most max_spectrum_values in
+// all (about 800 MB), checked before they are allocated (a usage error at --points).
+inline constexpr double max_spectrum_values = 5e7;
+void require_spectra_fit(size_t frequencies, size_t rows, size_t cols);
 
 struct FrfRequest {
   std::string model_path, scenario_path;  // scenario: one response per case (optional)

@@ -31,24 +31,32 @@ CaseRun run_nonlinear_case(const SimulateRequest& req, const Scenario& sc, const
   p.t1 = linear.t1;
 
   rt::NonlinearOptions o;
-  std::string method = !req.method.empty() ? req.method : c.method ? *c.method : sc.method;
-  if (method == "exponential")
-    throw ModelError(c.loc, fmt::format("case '{}': the exponential method integrates linear models; a model with force laws runs with "
-                                        "rkg, rk4, dopri5 or cvode (BDF, for stiff runs), or give the case linearized = true",
-                                        c.name));
-  if (!rt::parse_nonlinear_method(method, o.method))
-    throw ModelError(c.loc, fmt::format("unknown method '{}' (rkg, rk4, dopri5, cvode)", method));
-  o.h = req.step > 0 ? req.step : c.step ? *c.step : sc.step;
+  const CaseIntegration ci = case_integration(req, sc, c);
+  if (ci.method == "exponential")
+    throw ModelError(c.method || !req.method.empty() ? c.loc : sc.loc,
+                     fmt::format("case '{}': the exponential method integrates linear models; a model with force laws runs with "
+                                 "rkg, rk4, dopri5 or cvode (BDF, for stiff runs), or give the case linearized = true",
+                                 c.name),
+                     req.method.empty() ? exit_model_error : exit_usage);
+  if (!rt::parse_nonlinear_method(ci.method, o.method)) internal_bug("method '" + ci.method + "' not parsed");
+  o.h = ci.h;
   o.output_interval = o.h * sc.output_every;
-  o.rtol = req.rtol > 0 ? req.rtol : sc.rtol;
-  o.atol = req.atol > 0 ? req.atol : sc.atol;
+  o.rtol = ci.rtol;
+  o.atol = ci.atol;
+
+  const bool fixed = o.method == rt::NonlinearMethod::rkg || o.method == rt::NonlinearMethod::rk4;
+  // The samples (state, inputs, outputs) and the every-step trace the runtime keeps, bounded
+  // before the run allocates them.
+  const double steps = fixed ? std::ceil(sc.duration / o.h) : 0;
+  const double per_sample = static_cast<double>(2 * n + model.n_inputs() + model.n_outputs() + static_cast<int>(sc.outputs.size()) + 1);
+  require_run_fits(sc, c, std::ceil(sc.duration / o.output_interval) + 1, per_sample);
+  if (fixed) require_run_fits(sc, c, steps + 1, static_cast<double>(2 * n + 1));
 
   CaseRun run;
   run.name = c.name;
   run.nonlinear = true;
-  const bool fixed = o.method == rt::NonlinearMethod::rkg || o.method == rt::NonlinearMethod::rk4;
   run.method = fixed ? fmt::format("{} at h = {} s (nonlinear)", rt::nonlinear_method_name(o.method), o.h)
-                     : fmt::format("{} at rtol = {:g} (nonlinear)", rt::nonlinear_method_name(o.method), o.rtol);
+                     : fmt::format("{} at rtol = {:g}, atol = {:g} (nonlinear)", rt::nonlinear_method_name(o.method), o.rtol, o.atol);
   if (compiled) run.method += ", emitted solver";
   rt::NonlinearResult r = rt::simulate_nonlinear(model, p, o);
   if (r.status != rt::NonlinearStatus::ok)
@@ -81,7 +89,7 @@ CaseRun run_nonlinear_case(const SimulateRequest& req, const Scenario& sc, const
   // Section stresses from the section loads in total (the model's outputs).
   std::optional<StressOutputs> stresses;
   if (req.stresses || sc.stresses) {
-    const SourceLoc asked_at = sc.stresses ? sc.stresses_loc : SourceLoc{d.model->file, 0, 0};
+    const SourceLoc asked_at = sc.stresses ? sc.stresses_loc : SourceLoc{"--stresses", 0, 0};
     std::vector<std::string> names;
     for (int k = 0; k < nz; ++k) names.push_back(model.output_name(k));
     stresses = stress_outputs(d, interactions_as_values(names), asked_at);

@@ -33,7 +33,6 @@ PsdRun run_psd(const PsdRequest& req, std::ostream& err) {
   if (!(req.speed > 0) || !std::isfinite(req.speed))
     throw usage_error("--speed", fmt::format("the speed must be positive (model length unit per second), got {}", req.speed));
   std::vector<double> grid = checked_grid(req.from, req.to, req.points, true);
-  if (grid.size() < 2) throw usage_error("--points", "a band needs at least 2 frequencies");
   PsdRun run;
   for (const auto& c : req.comfort) run.comfort.push_back(parse_comfort(c));
   std::vector<std::string> outputs = req.outputs;
@@ -46,6 +45,7 @@ PsdRun run_psd(const PsdRequest& req, std::ostream& err) {
   std::vector<std::string> inputs;
   for (const auto& w : run.road.wheels) inputs.push_back(w.input);
   run.model = frequency_model(d, inputs, outputs, req.road_path + " [wheels]");
+  require_spectra_fit(grid.size(), std::max(outputs.size(), inputs.size()), std::max(outputs.size(), inputs.size()));
   run.excitation.psd = run.road.psd;
   run.excitation.coherence = run.road.coherence;
   run.excitation.speed = req.speed;
@@ -62,7 +62,24 @@ PsdRun run_psd(const PsdRequest& req, std::ostream& err) {
     ks.push_back(c.k);
   }
   run.total_value = rt::vibration_total_value(ks, run.weighted_rms);
+  // No infinity or NaN leaves the analysis: the first names the output and the frequency.
+  for (size_t k = 0; k < run.spectra.frequencies_hz.size(); ++k) {
+    const Eigen::MatrixXcd& S = run.spectra.S[k];
+    for (Eigen::Index o = 0; o < S.rows(); ++o)
+      if (!std::isfinite(S(o, o).real()) || !std::isfinite(run.spectra.input_psd[k]))
+        throw ModelError({req.road_path, 0, 0},
+                         fmt::format("the PSD of output '{}' is not finite at {} Hz (road PSD {}): the road's PSD or the speed overflows "
+                                     "the response; nothing written",
+                                     outputs[static_cast<size_t>(o)], run.spectra.frequencies_hz[k], run.spectra.input_psd[k]),
+                         exit_run_failed);
+  }
+  for (size_t o = 0; o < outputs.size(); ++o)
+    if (!std::isfinite(run.rms[o]))
+      throw ModelError({req.road_path, 0, 0}, fmt::format("the RMS of output '{}' is not finite; nothing written", outputs[o]), exit_run_failed);
+  if (!std::isfinite(run.total_value))
+    throw ModelError({req.road_path, 0, 0}, "the vibration total value is not finite; nothing written", exit_run_failed);
   run.natural_hz = natural_frequencies_hz(d);
+  run.model_name = d.model->name;
   run.length_unit = model_length_unit(*d.model);
   for (const auto& c : d.model->coordinates) run.coordinate_units[c.name] = c.unit;
   run.meters_per_unit = rt::meters_per_length_unit(run.length_unit);

@@ -49,6 +49,7 @@ struct PsdRun {
   std::vector<double> weighted_rms;        // per comfort axis
   double total_value = 0;                  // a_v
   std::vector<double> natural_hz;
+  std::string model_name;      // [model] name
   std::string length_unit;     // the model's (road_file.hpp), empty when it states none
   std::map<std::string, std::string> coordinate_units;  // for the plot labels
   double meters_per_unit = 0;  // of that unit, 0 when it states none

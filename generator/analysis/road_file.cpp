@@ -105,7 +105,9 @@ RoadFile load_road(const std::string& path, const Model& model, const SymbolTabl
   }
   const toml::node* coh = t.get("coherence");
   if ((tracks == "coherence") != (coh != nullptr))
-    r.fail(coh ? r.loc(*coh) : road.loc, "a 'coherence' table [[n, gamma], ...] goes with tracks = \"coherence\", and only with it");
+    r.fail(coh ? r.loc(*coh) : r.key_loc(t, "tracks", road.loc),
+           coh ? "a 'coherence' table [[n, gamma], ...] goes with tracks = \"coherence\", and only with it"
+               : "tracks = \"coherence\" needs a 'coherence' table [[n, gamma], ...] in [road]");
   road.coherence.kind = tracks == "identical" ? rt::TrackCoherence::Kind::identical
                         : tracks == "independent" ? rt::TrackCoherence::Kind::independent
                                                   : rt::TrackCoherence::Kind::table;

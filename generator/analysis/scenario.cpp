@@ -2,6 +2,7 @@
 #include "analysis/scenario.hpp"
 
 #include <filesystem>
+#include <numeric>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -59,8 +60,11 @@ Scenario load_scenario_from_string(const std::string& source, const std::string&
   if (auto n = t.get("method")) s.method = r.string_of(*n, "method");
   if (auto n = t.get("rtol")) s.rtol = number_of(r, *n, "rtol");
   if (auto n = t.get("atol")) s.atol = number_of(r, *n, "atol");
-  if (!(s.rtol > 0)) r.fail(r.loc(*t.get("rtol")), "rtol must be positive");
-  if (!(s.atol >= 0)) r.fail(r.loc(*t.get("atol")), "atol must not be negative");
+  if (!(s.rtol >= min_rtol && s.rtol <= max_rtol))
+    r.fail(r.loc(*t.get("rtol")), fmt::format("rtol must lie in [{:g}, {:g}] (a relative error per step), got {:g}", min_rtol, max_rtol, s.rtol));
+  if (!(s.atol >= 0 && s.atol <= max_atol))
+    r.fail(r.loc(*t.get("atol")),
+           fmt::format("atol must lie in [0, {:g}] (an absolute error per step, in the state's units), got {:g}", max_atol, s.atol));
   if (auto n = t.get("output_every")) {
     auto i = n->as_integer();
     if (!i || i->get() < 1) r.fail(r.loc(*n), "output_every must be a positive integer");
@@ -161,8 +165,12 @@ Scenario load_scenario_from_string(const std::string& source, const std::string&
     ScenarioRoad road;
     road.loc = r.loc(*rn);
     r.only_keys(rt_, {"file", "speed", "seed", "harmonics", "from", "to"}, "[road]");
-    road.file = r.string_of(r.need(rt_, "file", "[road]", road.loc), "'file' of [road]");
+    const toml::node& file_key = r.need(rt_, "file", "[road]", road.loc);
+    road.file = r.string_of(file_key, "'file' of [road]");
     if (!std::filesystem::path(road.file).is_absolute()) road.file = (std::filesystem::path(path).parent_path() / road.file).string();
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(road.file, ec))
+      throw ModelError(r.loc(file_key), fmt::format("no road file '{}' (a path relative to the scenario's folder)", road.file), exit_io_error);
     const toml::node& sp = r.need(rt_, "speed", "[road]", road.loc);
     road.speed = number_of(r, sp, "speed");
     if (!(road.speed > 0)) r.fail(r.loc(sp), "the speed must be positive (model length unit per second)");
@@ -177,7 +185,17 @@ Scenario load_scenario_from_string(const std::string& source, const std::string&
     integer("seed", 0, seed);
     integer("harmonics", 1, harmonics);
     road.seed = static_cast<std::uint64_t>(seed);
-    road.harmonics = static_cast<int>(std::min<long long>(harmonics, 1000000));
+    if (harmonics > max_road_harmonics)
+      r.fail(r.key_loc(rt_, "harmonics", road.loc), fmt::format("harmonics is {}; a road may have at most {}", harmonics, max_road_harmonics));
+    road.harmonics = static_cast<int>(harmonics);
+    // Every harmonic is evaluated at every input evaluation: bound the work of the shortest step.
+    const double shortest = std::accumulate(s.cases.begin(), s.cases.end(), s.step, [](double h, const ScenarioCase& c) {
+      return c.step ? std::min(h, *c.step) : h;
+    });
+    if (static_cast<double>(harmonics) * s.duration / shortest > max_road_evaluations)
+      r.fail(r.key_loc(rt_, "harmonics", road.loc),
+             fmt::format("{} harmonics over {:g} steps are {:g} harmonic evaluations per wheel; at most {:g} (fewer harmonics or a longer step)",
+                         harmonics, s.duration / shortest, static_cast<double>(harmonics) * s.duration / shortest, max_road_evaluations));
     if (auto n = rt_.get("from")) road.from = number_of(r, *n, "from");
     if (auto n = rt_.get("to")) road.to = number_of(r, *n, "to");
     if (!(road.from > 0)) r.fail(r.loc(*rt_.get("from")), "the band must start above 0 Hz");

@@ -61,8 +61,15 @@ struct Scenario {
   SourceLoc loc;
 };
 
-// At most this many steps (duration / step) in a scenario or one of its cases.
+// At most this many steps (duration / step) in a scenario or one of its cases, or with --step.
 inline constexpr double max_scenario_steps = 1e8;
+// The adaptive methods' tolerances (dopri5, cvode): rtol in [1e-14, 0.1] (below, the error
+// control asks for less than double precision resolves), atol in [0, 1e-2] model units.
+inline constexpr double min_rtol = 1e-14, max_rtol = 0.1, max_atol = 1e-2;
+// A [road] may have at most this many harmonics, and harmonics x steps at most this many
+// evaluations (the synthesis sums every harmonic at every input evaluation).
+inline constexpr long long max_road_harmonics = 100000;
+inline constexpr double max_road_evaluations = 1e9;
 
 // Reads and validates a scenario against a model: input, coordinate, output and parameter
 // names must exist. Throws ModelError with file:line:col.

@@ -51,15 +51,53 @@ void set_scenario_inputs(rt::SimulationProblem& p, const Scenario& sc, const Com
   p.t1 = sc.duration;
 }
 
+void require_run_fits(const Scenario& sc, const ScenarioCase& c, double samples, double values_per_sample) {
+  if (samples * values_per_sample > max_run_values)
+    throw ModelError({sc.file, c.loc.line, c.loc.column},
+                     fmt::format("case '{}': {:g} samples of {:g} values each would keep {:g} values; a run keeps at most {:g} (about "
+                                 "{:.0f} MB): raise [scenario] output_every or lengthen the step",
+                                 c.name, samples, values_per_sample, samples * values_per_sample, max_run_values, max_run_values * 8 / 1e6));
+}
+
+CaseIntegration case_integration(const SimulateRequest& req, const Scenario& sc, const ScenarioCase& c) {
+  CaseIntegration ci;
+  ci.method = !req.method.empty() ? req.method : c.method ? *c.method : sc.method;
+  static const char* known[] = {"rkg", "rk4", "dopri5", "exponential", "cvode"};
+  if (std::find(std::begin(known), std::end(known), ci.method) == std::end(known)) {
+    const std::string why = fmt::format("unknown method '{}' (rkg, rk4, dopri5, cvode, exponential)", ci.method);
+    if (!req.method.empty()) throw usage_error("--method", why);
+    throw ModelError(c.method ? c.loc : sc.loc, why);
+  }
+  if (req.step) {
+    const double h = *req.step;
+    if (!std::isfinite(h) || !(h > 0) || h > sc.duration)
+      throw usage_error("--step", fmt::format("the step must be positive, finite and not longer than the duration {:g} s, got {}", sc.duration, h));
+    if (sc.duration / h > max_scenario_steps)
+      throw usage_error("--step", fmt::format("duration / step is {:g} steps; a run may have at most {:g}", sc.duration / h, max_scenario_steps));
+  }
+  ci.h = req.step ? *req.step : c.step ? *c.step : sc.step;
+  if (req.rtol && !(*req.rtol >= min_rtol && *req.rtol <= max_rtol))
+    throw usage_error("--rtol", fmt::format("rtol must lie in [{:g}, {:g}], got {}", min_rtol, max_rtol, *req.rtol));
+  if (req.atol && !(*req.atol >= 0 && *req.atol <= max_atol))
+    throw usage_error("--atol", fmt::format("atol must lie in [0, {:g}], got {}", max_atol, *req.atol));
+  ci.rtol = req.rtol ? *req.rtol : sc.rtol;
+  ci.atol = req.atol ? *req.atol : sc.atol;
+  return ci;
+}
+
 rt::SimulationOptions scenario_options(const SimulateRequest& req, const Scenario& sc, const ScenarioCase& c) {
   rt::SimulationOptions o;
-  std::string method = !req.method.empty() ? req.method : c.method ? *c.method : sc.method;
-  if (!rt::parse_method(method, o.method))
-    throw ModelError(c.loc, fmt::format("unknown method '{}' (rkg, rk4, dopri5, exponential)", method));
-  o.h = req.step > 0 ? req.step : c.step ? *c.step : sc.step;
+  const CaseIntegration ci = case_integration(req, sc, c);
+  if (ci.method == "cvode")
+    throw ModelError(c.method || !req.method.empty() ? c.loc : sc.loc,
+                     fmt::format("case '{}': cvode integrates models with force laws or gravity; a linear case runs with rkg, rk4, "
+                                 "dopri5 or exponential", c.name),
+                     req.method.empty() ? exit_model_error : exit_usage);
+  if (!rt::parse_method(ci.method, o.method)) internal_bug("method '" + ci.method + "' not parsed");
+  o.h = ci.h;
   o.output_every = sc.output_every;
-  o.rtol = req.rtol > 0 ? req.rtol : sc.rtol;
-  o.atol = req.atol > 0 ? req.atol : sc.atol;
+  o.rtol = ci.rtol;
+  o.atol = ci.atol;
   return o;
 }
 
@@ -168,7 +206,8 @@ std::vector<CaseRun> run_scenario(const SimulateRequest& req, const Model& base,
     // Outputs: coordinates by index, interaction forces as rows of the Newton-Euler solution.
     CaseRun run;
     run.name = c.name;
-    run.method = fmt::format("{} at h = {} s", rt::method_name(o.method), o.h);
+    run.method = o.method == rt::Method::dopri5 ? fmt::format("dopri5 at rtol = {:g}, atol = {:g}", o.rtol, o.atol)
+                                                : fmt::format("{} at h = {} s", rt::method_name(o.method), o.h);
     std::vector<std::pair<int, Eigen::RowVectorXd>> outs;  // state index, or -1 with a force row over [x; v; u]
     std::optional<SolvedInteractions> forces;
     for (const auto& name : sc.outputs) {
@@ -208,7 +247,7 @@ std::vector<CaseRun> run_scenario(const SimulateRequest& req, const Model& base,
     std::optional<StressOutputs> stresses;
     Eigen::MatrixXd Z_total;  // rows of the interactions over w, for stresses in total
     if (req.stresses || sc.stresses) {
-      const SourceLoc asked_at = sc.stresses ? sc.stresses_loc : SourceLoc{base.file, 0, 0};
+      const SourceLoc asked_at = sc.stresses ? sc.stresses_loc : SourceLoc{"--stresses", 0, 0};
       if (!d.newton.full_system) throw unsupported(asked_at, "stresses of a model with massless coordinates");
       if (!forces) forces = solve_interactions(*d.symbols, d.newton.interactions, d.symbols->parameter_values());
       if (d.nonlinear) {
@@ -219,9 +258,13 @@ std::vector<CaseRun> run_scenario(const SimulateRequest& req, const Model& base,
       }
       for (auto& col : stresses->columns()) run.columns.push_back(std::move(col));
     }
-    // The fixed-step methods record every step for the plot; the CSV keeps every
-    // output_every-th as before (the same steps: recording does not change the stepping).
-    const bool every_step = o.method != rt::Method::dopri5;
+    // What the run keeps, bounded before anything is allocated: its samples (state and inputs)
+    // and rows, and for the plots every step of a fixed-step method (the CSV keeps every
+    // output_every-th, the same steps: recording does not change the stepping) when that fits.
+    const double steps = std::ceil(sc.duration / o.h);
+    const double per_sample = static_cast<double>(2 * n + m + static_cast<Eigen::Index>(run.columns.size()) + 1);
+    require_run_fits(sc, c, steps / o.output_every + 1, per_sample);
+    const bool every_step = o.method != rt::Method::dopri5 && (steps + 1) * per_sample <= max_run_values;
     const int keep_every = o.output_every;
     if (every_step) o.output_every = 1;
     run.result = rt::simulate(p, o);

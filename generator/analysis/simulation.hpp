@@ -4,6 +4,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -24,8 +25,8 @@ struct SimulateRequest {
   std::string model_path, scenario_path;
   std::map<std::string, GiNaC::numeric> overrides;  // on top of each case's parameters
   std::string method;                                // overrides the scenario's and the cases'
-  double step = 0;                                   // overrides when > 0
-  double rtol = 0, atol = 0;                         // dopri5 tolerances, override when > 0
+  std::optional<double> step;                        // overrides the cases' and the scenario's (checked: finite, > 0)
+  std::optional<double> rtol, atol;                  // adaptive tolerances, override the scenario's (checked)
   std::string only_case;                             // run just this case when not empty
   bool compile = false;                              // integrate the emitted code compiled on the fly
   bool skip_check = false;
@@ -67,6 +68,19 @@ std::vector<CaseRun> run_scenario(const SimulateRequest& req, const Model& model
 void set_scenario_inputs(rt::SimulationProblem& p, const Scenario& sc, const CompiledInputs& inputs,
                          const std::vector<std::string>& coordinates, std::shared_ptr<const rt::RoadSynthesis> road);
 rt::SimulationOptions scenario_options(const SimulateRequest& req, const Scenario& sc, const ScenarioCase& c);
+// The method name, step and tolerances of a case (request over case over scenario), each
+// checked: a bad value from the request is a usage error at its option (--method, --step),
+// one from the scenario is located at the case or the scenario.
+struct CaseIntegration {
+  std::string method;
+  double h = 0, rtol = 0, atol = 0;
+};
+CaseIntegration case_integration(const SimulateRequest& req, const Scenario& sc, const ScenarioCase& c);
+// At most this many values (samples x columns, and steps x coordinates for the plots' every-step
+// trace) are kept of one run: about 400 MB of doubles.
+inline constexpr double max_run_values = 5e7;
+// Throws (located at the case) when `samples` x `values_per_sample` exceeds max_run_values.
+void require_run_fits(const Scenario& sc, const ScenarioCase& c, double samples, double values_per_sample);
 std::map<std::string, GiNaC::numeric> case_overrides(const SimulateRequest& req, const ScenarioCase& c);
 // The scenario's [road] synthesized for a derivation: the road file's PSD and wheels, the wheel
 // inputs' columns in the model's input order [y..., y_dot..., F...].

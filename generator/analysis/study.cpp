@@ -161,6 +161,8 @@ StudyResult run_study(const StudyRequest& req, std::ostream& err) {
     if (it == sc.cases.end()) throw ModelError({sc.file, 0, 0}, fmt::format("no case named '{}'", sim.only_case), exit_usage);
     c = &*it;
   }
+  if (req.threads < 0 || req.threads > max_study_threads)
+    throw usage_error("--threads", fmt::format("{} threads; a study runs on 0 (every core) to {}", req.threads, max_study_threads));
   StudyResult result;
   result.case_name = c->name;
 
@@ -170,11 +172,18 @@ StudyResult run_study(const StudyRequest& req, std::ostream& err) {
   if (!req.draws.empty() == !req.sweep.empty()) throw usage_error("--samples", "a study draws parameters (--draw with --samples) or sweeps them (--sweep), not both");
   if (!req.draws.empty()) {
     if (req.samples < 1) throw usage_error("--samples", "a Monte Carlo study needs --samples N with N >= 1");
+    if (req.samples > max_study_points)
+      throw usage_error("--samples", fmt::format("{} samples; a study may have at most {}", req.samples, max_study_points));
     for (const auto& d : req.draws) result.parameter_names.push_back(d.name);
     for (int k = 0; k < req.samples; ++k) {
       rt::SampleStream stream(req.seed, static_cast<std::uint64_t>(k));
       StudyPoint p;
-      for (const auto& d : req.draws) p.values.push_back(stream.draw(d.distribution));
+      for (const auto& d : req.draws) {
+        p.values.push_back(stream.draw(d.distribution));
+        if (!std::isfinite(p.values.back()))  // a lognormal's exp overflows for mu + k sigma past ~709
+          throw usage_error("--draw", fmt::format("sample {}: the draw of '{}' is not finite ({}): its distribution reaches past the "
+                                                  "largest double", k + 1, d.name, p.values.back()));
+      }
       points.push_back(std::move(p));
     }
   } else {

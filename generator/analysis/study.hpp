@@ -35,6 +35,10 @@ struct StudyStatistic {
 };
 StudyStatistic parse_statistic(const std::string& text);
 
+// The limits of a study, checked before anything is allocated.
+inline constexpr int max_study_points = 10'000'000;  // --samples (a grid's N is at most 999999)
+inline constexpr int max_study_threads = 1024;       // --threads
+
 struct StudyRequest {
   SimulateRequest simulate;           // model, scenario, case (only_case; default the first), method, step, --set
   std::vector<ParameterDraw> draws;   // Monte Carlo: parameters drawn per sample ...

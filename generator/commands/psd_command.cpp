@@ -39,7 +39,7 @@ std::string road_summary(const PsdRun& run, double speed, const std::string& mod
   std::string psd = !r.road_class.empty()
                         ? fmt::format("ISO 8608 class {} (Gd(n0) = {:.6g} {}^3 at n0 = {:.6g} cycles/{}, w = {}{})", r.road_class, r.psd.gd0,
                                       r.length_unit, r.psd.n0, r.length_unit, r.psd.waviness,
-                                      r.psd.cutoff > 0 ? fmt::format(", cut-off n_c = {}", r.psd.cutoff) : "")
+                                      r.psd.cutoff > 0 ? fmt::format(", cut-off n_c = {} cycles/{}", r.psd.cutoff, r.length_unit) : "")
                         : fmt::format("PSD table of {} points, n = {:g} to {:g} cycles per length unit", r.psd.n.size(), r.psd.n.front(), r.psd.n.back());
   std::string tracks = r.coherence.kind == rt::TrackCoherence::Kind::identical     ? "identical"
                        : r.coherence.kind == rt::TrackCoherence::Kind::independent ? "independent"
@@ -81,7 +81,7 @@ int psd_command(const PsdOptions& o, std::ostream& out, std::ostream& err) {
   }
   std::string json = fmt::format("{{\n  \"model\": {},\n  \"road\": {},\n  \"speed\": {},\n  \"band_hz\": [{}, {}],\n  \"natural_frequencies_hz\": {},\n"
                                  "  \"singular_frequencies_hz\": {},\n  \"rms\": {{",
-                                 json_string(std::filesystem::path(req.model_path).stem().string()),
+                                 json_string(run.model_name),
                                  json_string(req.road_path), req.speed, req.from, req.to, numbers(run.natural_hz), numbers(sp.singular_hz));
   for (size_t o = 0; o < outputs.size(); ++o) json += fmt::format("{}{}: {}", o ? ", " : "", json_string(outputs[o]), run.rms[o]);
   json += "},\n  \"comfort\": [";

@@ -137,12 +137,15 @@ struct SimulateOptions {
   SimulateRequest request;
   std::vector<std::string> sets, draws, sweeps, statistics;
   std::string output_dir;
+  double step = 0;            // --step, when given (counted by the parser)
+  bool step_given = false;
   StudyRequest study;  // its samples, seed and threads; the rest from the options above
 };
 
 int simulate_command(const SimulateOptions& o, std::ostream& out, std::ostream& err) {
   SimulateRequest sim = o.request;
   sim.overrides = parse_overrides(o.sets);
+  if (o.step_given) sim.step = o.step;  // checked by the analysis, with the duration
   const std::string stem = std::filesystem::path(sim.scenario_path).stem().string();
   if (!o.draws.empty() || !o.sweeps.empty() || o.study.samples > 0) {
     if (sim.compile) throw usage_error("--compile", "a study evaluates the model program in process; --compile is for single runs");
@@ -169,8 +172,10 @@ Subcommand add_simulate_command(CLI::App& app) {
   simulate->add_option("scenario", sim.scenario_path, "scenario file (TOML)")->required();
   simulate->add_option("-o,--output", o->output_dir, "output directory (default out/<model>/<scenario>)");
   simulate->add_option("--set", o->sets, "override a parameter in every case: NAME=VALUE (repeatable)");
-  simulate->add_option("--method", sim.method, "override the method: rkg, rk4, dopri5, exponential");
-  simulate->add_option("--step", sim.step, "override the step (s)");
+  simulate->add_option("--method", sim.method,
+                       "override the method: rkg, rk4, dopri5, exponential (linear models), cvode (models with force laws or gravity)");
+  simulate->add_option("--step", o->step, "override the step (s): positive, at most the duration")
+      ->each([o](const std::string&) { o->step_given = true; });
   simulate->add_flag("--skip-check", sim.skip_check, "do not compare the two routes first");
   simulate->add_flag("--compile", sim.compile, "integrate the emitted C++ solver, compiled on the fly and cached by content hash");
   simulate->add_flag("--stresses", sim.stresses,

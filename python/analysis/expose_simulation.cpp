@@ -1,6 +1,7 @@
 // eomc.simulate: analysis/simulation.hpp, every case of a scenario as NumPy arrays.
 #include "bindings.hpp"
 
+#include <optional>
 #include <sstream>
 
 #include <pybind11/eigen.h>
@@ -13,7 +14,7 @@ namespace eomc::python {
 namespace {
 
 py::dict simulate(const std::string& path, const std::string& scenario, const py::dict& set, const std::string& method,
-                  double step, bool skip_check) {
+                  std::optional<double> step, bool skip_check) {
   SimulateRequest req;
   req.model_path = path;
   req.scenario_path = scenario;
@@ -51,8 +52,9 @@ py::dict simulate(const std::string& path, const std::string& scenario, const py
 
 void expose_simulation(py::module_& m) {
   m.def("simulate", &simulate, py::arg("path"), py::arg("scenario"), py::arg("set") = py::dict(), py::arg("method") = "",
-        py::arg("step") = 0.0, py::arg("skip_check") = false,
-        "runs every case of the scenario: {case: {'t', 'columns', 'values', 'method'}}, as `eomc simulate` writes them");
+        py::arg("step") = py::none(), py::arg("skip_check") = false,
+        "runs every case of the scenario: {case: {'t', 'columns', 'values', 'method'}}, as `eomc simulate` writes them; "
+        "step (s), when given, overrides the scenario's and must be positive and finite");
 }
 
 }  // namespace eomc::python

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "check/check_derivation.hpp"
+#include "check/sanity_checks.hpp"
 #include "model/model_error.hpp"
 #include "output/model_program.hpp"
 
@@ -68,6 +69,7 @@ std::vector<StaticsRow> statics_rows(const Derivation& d, const Equilibrium& eq)
 
 StaticsReport run_statics(const StaticsRequest& req, std::ostream& err) {
   Derivation d = derive_model_file(req.model_path, req.overrides);
+  report_sanity_warnings(d, err);  // an unstable equilibrium (K indefinite about it), undefined tangents, neutral directions
   if (req.skip_check) err << "eomc: warning: --skip-check: the two routes were not compared\n";
   else require_identical_routes(d);
   StaticsReport r;

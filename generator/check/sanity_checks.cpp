@@ -114,12 +114,29 @@ void modal_checks(const Derivation& d, double zero_tolerance, std::vector<Sanity
                                     names.unexplained, names.rigid.size(), names.stiffness_free.size(), which)});
 }
 
+// A force law whose tangent does not exist at the static equilibrium, named with the branch the
+// linearization used; and the directions the equilibrium holds at their reference because
+// nothing loads or holds them (neutral).
+void equilibrium_notes(const Derivation& d, std::vector<SanityWarning>& out) {
+  if (!d.nonlinear) return;
+  const auto& els = d.nonlinear->elements;
+  for (size_t k = 0; k < els.size() && k < d.nonlinear->tangents.size(); ++k)
+    if (!d.nonlinear->tangents[k].undefined.empty())
+      out.push_back({els[k].loc, fmt::format("spring '{}' at the static equilibrium: its tangent is undefined, {}", els[k].name,
+                                             d.nonlinear->tangents[k].undefined)});
+  if (!d.nonlinear->statics.neutral.empty())
+    out.push_back({{d.model->file, 0, 0},
+                   fmt::format("static equilibrium: {} held at the reference: neither gravity nor any element loads or holds {} (neutral)",
+                               fmt::join(d.nonlinear->statics.neutral, ", "), d.nonlinear->statics.neutral.size() == 1 ? "it" : "them")});
+}
+
 }  // namespace
 
 std::vector<SanityWarning> sanity_checks(const Derivation& d, double zero_tolerance) {
   std::vector<SanityWarning> out;
   negative_elements(d, out);
   modal_checks(d, zero_tolerance, out);
+  equilibrium_notes(d, out);
   return out;
 }
 

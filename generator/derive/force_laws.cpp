@@ -170,13 +170,30 @@ StaticEquilibrium static_equilibrium(const SymbolTable& sym, const LinearSystem&
       // law engaged, the tangent it will have when it carries the load.
       Eigen::VectorXd engaged(m);
       for (size_t k = 0; k < m; ++k) engaged(static_cast<Eigen::Index>(k)) = laws[k].kind == Kind::expression ? dT(static_cast<Eigen::Index>(k)) : laws[k].k;
-      lu.compute(K - P * engaged.asDiagonal() * G);
+      J = K - P * engaged.asDiagonal() * G;
+      lu.compute(J);
     }
-    if (!lu.isInvertible())
-      throw ModelError({sym.model().file, 0, 0},
-                       "no static equilibrium: the stiffness about the trial state is singular (a body that gravity moves freely, "
-                       "or every contact lifted)", exit_model_error);
-    Eigen::VectorXd dq = lu.solve(-R);
+    Eigen::VectorXd dq;
+    if (lu.isInvertible()) {
+      dq = lu.solve(-R);
+    } else {
+      // Directions that nothing holds (a lateral coordinate without a spring): the least-norm
+      // step leaves them at the reference, which is an equilibrium only if nothing loads them.
+      const Eigen::MatrixXd kernel = J.transpose().fullPivLu().kernel();  // R must be orthogonal to it
+      const Eigen::VectorXd load = kernel.transpose() * R;
+      if (load.lpNorm<Eigen::Infinity>() > 1e-9 * scale) {
+        std::vector<std::string> moved;
+        for (Eigen::Index i = 0; i < kernel.rows(); ++i)
+          if (kernel.row(i).lpNorm<Eigen::Infinity>() > 1e-9 && std::fabs(R(i)) > 1e-9 * scale) moved.push_back(sym.model().coordinates[static_cast<size_t>(i)].name);
+        throw ModelError({sym.model().file, 0, 0},
+                         fmt::format("no static equilibrium: gravity or a spring's force moves {} and nothing holds {} (every contact "
+                                     "lifted, or a body with no support in that direction)",
+                                     moved.empty() ? std::string("a free direction") : fmt::format("{}", fmt::join(moved, ", ")),
+                                     moved.size() == 1 ? "it" : "them"),
+                         exit_model_error);
+      }
+      dq = J.completeOrthogonalDecomposition().solve(-R);
+    }
     q += dq;
     if (dq.lpNorm<Eigen::Infinity>() <= 1e-13 * std::max(1.0, q.lpNorm<Eigen::Infinity>()) && R.lpNorm<Eigen::Infinity>() <= 1e-9 * scale)
       break;
@@ -188,6 +205,14 @@ StaticEquilibrium static_equilibrium(const SymbolTable& sym, const LinearSystem&
                                                            R.lpNorm<Eigen::Infinity>(), st.iterations),
                      exit_model_error);
   st.q.assign(q.data(), q.data() + q.size());
+  {
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(K - P * dT.asDiagonal() * G);
+    if (!lu.isInvertible()) {
+      const Eigen::MatrixXd kernel = lu.kernel();
+      for (Eigen::Index i = 0; i < kernel.rows(); ++i)
+        if (kernel.row(i).lpNorm<Eigen::Infinity>() > 1e-9) st.neutral.push_back(sym.model().coordinates[static_cast<size_t>(i)].name);
+    }
+  }
   Eigen::VectorXd e = G * q;
   st.elongation.assign(e.data(), e.data() + e.size());
   st.tension.assign(T.data(), T.data() + T.size());

@@ -47,6 +47,7 @@ rt::ForceLaw numeric_law(const NonlinearElement& el, const GiNaC::exmap& values)
 struct StaticEquilibrium {
   std::vector<double> q;
   std::vector<double> elongation, tension;  // per nonlinear element
+  std::vector<std::string> neutral;         // coordinates of the directions held at the reference (nothing loads or holds them)
   int iterations = 0;
 };
 StaticEquilibrium static_equilibrium(const SymbolTable& symbols, const LinearSystem& routes,

@@ -165,11 +165,19 @@ bool static_state(const NonlinearModel& model, const double* u, Eigen::VectorXd&
       return false;
     }
     Eigen::FullPivLU<Eigen::MatrixXd> lu(J);
-    if (!lu.isInvertible()) {
-      why = "the Jacobian is singular at a trial state (a free body, or every contact lifted)";
-      return false;
+    Eigen::VectorXd dx;
+    if (lu.isInvertible()) {
+      dx = lu.solve(-f);
+    } else {
+      // Directions nothing holds (a coordinate without a spring): the least-norm step keeps them
+      // where they are, an equilibrium only when nothing loads them.
+      const Eigen::MatrixXd left_kernel = J.transpose().fullPivLu().kernel();  // f must be orthogonal to it
+      if ((left_kernel.transpose() * f).lpNorm<Eigen::Infinity>() > 1e-9 * std::max(1.0, f.lpNorm<Eigen::Infinity>())) {
+        why = "the Jacobian is singular at a trial state and the forces load its free direction (a free body, or every contact lifted)";
+        return false;
+      }
+      dx = J.completeOrthogonalDecomposition().solve(-f);
     }
-    Eigen::VectorXd dx = lu.solve(-f);
     x += dx;
     if (dx.lpNorm<Eigen::Infinity>() <= 1e-13 * std::max(1.0, x.lpNorm<Eigen::Infinity>())) {
       model.rhs(0, x.data(), u, f.data());

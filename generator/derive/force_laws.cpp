@@ -185,7 +185,7 @@ StaticEquilibrium static_equilibrium(const SymbolTable& sym, const LinearSystem&
         std::vector<std::string> moved;
         for (Eigen::Index i = 0; i < kernel.rows(); ++i)
           if (kernel.row(i).lpNorm<Eigen::Infinity>() > 1e-9 && std::fabs(R(i)) > 1e-9 * scale) moved.push_back(sym.model().coordinates[static_cast<size_t>(i)].name);
-        throw ModelError({sym.model().file, 0, 0},
+        throw ModelError(sym.model().gravity ? (*sym.model().gravity)[0].loc : SourceLoc{sym.model().file, 0, 0},
                          fmt::format("no static equilibrium: gravity or a spring's force moves {} and nothing holds {} (every contact "
                                      "lifted, or a body with no support in that direction)",
                                      moved.empty() ? std::string("a free direction") : fmt::format("{}", fmt::join(moved, ", ")),
@@ -200,10 +200,28 @@ StaticEquilibrium static_equilibrium(const SymbolTable& sym, const LinearSystem&
   }
   tensions(q, T, dT, false);
   Eigen::VectorXd R = K * q - W - P * T;
-  if (!(R.lpNorm<Eigen::Infinity>() <= 1e-8 * scale))
-    throw ModelError({sym.model().file, 0, 0}, fmt::format("no static equilibrium found: Newton's method left a residual of {:.3g} after {} iterations",
-                                                           R.lpNorm<Eigen::Infinity>(), st.iterations),
-                     exit_model_error);
+  if (!(R.lpNorm<Eigen::Infinity>() <= 1e-8 * scale)) {
+    // Said in the model's words: which contacts lift at the last trial state, which coordinate
+    // is out of balance, located at the gravity that loads it.
+    const Eigen::VectorXd e_last = G * q;
+    std::vector<std::string> contacts, lifted;
+    for (size_t k = 0; k < m; ++k)
+      if (laws[k].kind == Kind::contact) {
+        contacts.push_back(elements[k].name);
+        if (!rt::in_contact(e_last(static_cast<Eigen::Index>(k)))) lifted.push_back(elements[k].name);
+      }
+    Eigen::Index worst = 0;
+    R.cwiseAbs().maxCoeff(&worst);
+    const SourceLoc at = sym.model().gravity ? (*sym.model().gravity)[0].loc : SourceLoc{sym.model().file, 0, 0};
+    if (!contacts.empty() && lifted.size() == contacts.size())
+      throw ModelError(at, fmt::format("no static equilibrium: every contact lifts ({}), so gravity moves '{}' freely: does gravity point "
+                                       "away from the contacts, or does a contact's elongation have the wrong sign (positive = "
+                                       "\"compression\")?", fmt::join(lifted, ", "), sym.model().coordinates[static_cast<size_t>(worst)].name));
+    throw ModelError(at, fmt::format("no static equilibrium: the forces on '{}' stay out of balance by {:.3g} after {} Newton iterations{}",
+                                     sym.model().coordinates[static_cast<size_t>(worst)].name, R.cwiseAbs().maxCoeff(), st.iterations,
+                                     lifted.empty() ? std::string()
+                                                    : fmt::format(" (lifted at the last trial state: {})", fmt::join(lifted, ", "))));
+  }
   st.q.assign(q.data(), q.data() + q.size());
   {
     Eigen::FullPivLU<Eigen::MatrixXd> lu(K - P * dT.asDiagonal() * G);

@@ -1,6 +1,8 @@
 // eomc.modes: analysis/modes.hpp, the modal analysis as NumPy arrays.
 #include "bindings.hpp"
 
+#include <pybind11/stl/filesystem.h>
+
 #include <pybind11/complex.h>
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
@@ -12,8 +14,8 @@ namespace eomc::python {
 
 namespace {
 
-py::dict modes(const std::string& path, const py::dict& set, double zero_tolerance) {
-  Model model = load_model(path);
+py::dict modes(const std::filesystem::path& path, const py::dict& set, double zero_tolerance) {
+  Model model = load_model(path.string());
   Overrides o = overrides_for(model, set);
   Derivation d = derive_without_gil(std::move(model), o);
   ModesReport m = analyse_modes(d, zero_tolerance);

@@ -1,6 +1,8 @@
 // eomc.simulate: analysis/simulation.hpp, every case of a scenario as NumPy arrays.
 #include "bindings.hpp"
 
+#include <pybind11/stl/filesystem.h>
+
 #include <optional>
 #include <sstream>
 
@@ -13,12 +15,12 @@ namespace eomc::python {
 
 namespace {
 
-py::dict simulate(const std::string& path, const std::string& scenario, const py::dict& set, const std::string& method,
+py::dict simulate(const std::filesystem::path& path, const std::filesystem::path& scenario, const py::dict& set, const std::string& method,
                   std::optional<double> step, bool skip_check) {
   SimulateRequest req;
-  req.model_path = path;
-  req.scenario_path = scenario;
-  req.overrides = overrides_for(path, set);
+  req.model_path = path.string();
+  req.scenario_path = scenario.string();
+  req.overrides = overrides_for(path.string(), set);
   req.method = method;
   req.step = step;
   req.skip_check = skip_check;

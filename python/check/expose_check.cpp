@@ -1,6 +1,8 @@
 // eomc.check: check/check_derivation.hpp, the two-route report and whether the routes agree.
 #include "bindings.hpp"
 
+#include <pybind11/stl/filesystem.h>
+
 #include <pybind11/stl.h>
 
 #include "check/check_derivation.hpp"
@@ -11,8 +13,8 @@ namespace eomc::python {
 
 namespace {
 
-py::tuple check(const std::string& path, const py::dict& set, int points) {
-  Model model = load_model(path);
+py::tuple check(const std::filesystem::path& path, const py::dict& set, int points) {
+  Model model = load_model(path.string());
   Overrides o = overrides_for(model, set);
   Derivation d = derive_without_gil(std::move(model), o);
   CheckReport r = [&] {

@@ -1,6 +1,8 @@
 // eomc.derive: derive/pipeline.hpp, the solved system as NumPy arrays with named rows and columns.
 #include "bindings.hpp"
 
+#include <pybind11/stl/filesystem.h>
+
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
@@ -15,8 +17,8 @@ namespace {
 
 Eigen::MatrixXd numeric(const GiNaC::matrix& m) { return to_eigen(m); }
 
-py::dict derive(const std::string& path, const py::dict& set, bool check) {
-  Model model = load_model(path);
+py::dict derive(const std::filesystem::path& path, const py::dict& set, bool check) {
+  Model model = load_model(path.string());
   Overrides o = overrides_for(model, set);
   Derivation d = derive_without_gil(std::move(model), o);
   if (check) {  // as `eomc print`: equations whose routes disagree are refused (exit_code 4)

@@ -76,6 +76,34 @@ def test_model_error_carries_file_line_column(paths, tmp_path):
     assert e.value.exit_code == 2
 
 
-def test_missing_file_raises_model_error_not_abort(tmp_path):
-    with pytest.raises(eomc.ModelError):
-        eomc.derive(str(tmp_path / "missing.toml"))
+def test_missing_file_raises_file_not_found_not_abort(tmp_path):
+    with pytest.raises(FileNotFoundError) as e:
+        eomc.derive(tmp_path / "missing.toml")  # a pathlib.Path, as os.PathLike
+    assert isinstance(e.value, eomc.Error) and isinstance(e.value, eomc.FileNotFoundError)
+    assert e.value.filename == str(tmp_path / "missing.toml")
+    assert e.value.exit_code == 5
+
+
+def test_exception_hierarchy_and_bad_arguments(paths, tmp_path):
+    assert issubclass(eomc.ModelError, eomc.Error) and issubclass(eomc.SimulationError, eomc.Error)
+    assert issubclass(eomc.UsageError, ValueError) and issubclass(eomc.UsageError, eomc.Error)
+    scenario = tmp_path / "s.toml"
+    scenario.write_text('[scenario]\nduration = 0.5\nstep = 0.001\noutputs = ["zs"]\n')
+    with pytest.raises(ValueError) as e:  # a step that cannot be honoured is refused, never ignored
+        eomc.simulate(paths["quarter_car"], scenario, step=-1)
+    assert isinstance(e.value, eomc.UsageError) and e.value.exit_code == 1
+    assert "--step" in str(e.value) and "got -1" in str(e.value)
+    # An explicit method beyond its stability limit: rk4 at 0.1 s on a tyre mode of about 10 Hz.
+    with pytest.raises(eomc.SimulationError) as s:
+        eomc.simulate(paths["quarter_car"], scenario, method="rk4", step=0.1)
+    assert s.value.exit_code == 6 and s.value.file == str(scenario)
+
+
+def test_numpy_scalars_and_paths_in_set(paths):
+    import numpy as np
+    a = eomc.derive(paths["quarter_car"], set={"ks": np.float32(20000.0), "mu": np.int64(50)})
+    b = eomc.derive(str(paths["quarter_car"]), set={"ks": 20000, "mu": 50})
+    np.testing.assert_array_equal(a["K"], b["K"])
+    np.testing.assert_array_equal(a["M"], b["M"])
+    with pytest.raises(TypeError):
+        eomc.derive(paths["quarter_car"], set={"ks": np.bool_(True)})

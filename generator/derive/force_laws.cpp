@@ -160,12 +160,22 @@ StaticEquilibrium static_equilibrium(const SymbolTable& sym, const LinearSystem&
   // exactly, so that a contact's zero preload is recognised as such.
   tensions(q, T, dT, false);
   const bool at_reference = (W + P * T).lpNorm<Eigen::Infinity>() == 0;
+  std::vector<bool> lifted_at_a_trial(m, false);  // for the diagnosis when Newton fails
   for (st.iterations = 0; !at_reference && st.iterations < 60; ++st.iterations) {
     tensions(q, T, dT, st.iterations == 0);
+    const Eigen::VectorXd e_trial = G * q;
+    for (size_t k = 0; k < m; ++k)
+      if (laws[k].kind == Kind::contact && !rt::in_contact(e_trial(static_cast<Eigen::Index>(k)))) lifted_at_a_trial[k] = true;
     Eigen::VectorXd R = K * q - W - P * T;
     Eigen::MatrixXd J = K - P * dT.asDiagonal() * G;
+    // Whether J dq = -R has a solution although J is singular: R orthogonal to J's left kernel
+    // (a direction nothing holds, such as a lateral coordinate without a spring, and nothing loads).
+    auto consistent = [&](const Eigen::MatrixXd& Jm) {
+      const Eigen::MatrixXd left_kernel = Jm.transpose().fullPivLu().kernel();
+      return (left_kernel.transpose() * R).lpNorm<Eigen::Infinity>() <= 1e-9 * scale;
+    };
     Eigen::FullPivLU<Eigen::MatrixXd> lu(J);
-    if (!lu.isInvertible()) {
+    if (!lu.isInvertible() && !consistent(J)) {
       // A law without stiffness at this iterate (a gap's stop still open): step with every
       // law engaged, the tangent it will have when it carries the load.
       Eigen::VectorXd engaged(m);
@@ -176,23 +186,28 @@ StaticEquilibrium static_equilibrium(const SymbolTable& sym, const LinearSystem&
     Eigen::VectorXd dq;
     if (lu.isInvertible()) {
       dq = lu.solve(-R);
-    } else {
-      // Directions that nothing holds (a lateral coordinate without a spring): the least-norm
-      // step leaves them at the reference, which is an equilibrium only if nothing loads them.
-      const Eigen::MatrixXd kernel = J.transpose().fullPivLu().kernel();  // R must be orthogonal to it
-      const Eigen::VectorXd load = kernel.transpose() * R;
-      if (load.lpNorm<Eigen::Infinity>() > 1e-9 * scale) {
-        std::vector<std::string> moved;
-        for (Eigen::Index i = 0; i < kernel.rows(); ++i)
-          if (kernel.row(i).lpNorm<Eigen::Infinity>() > 1e-9 && std::fabs(R(i)) > 1e-9 * scale) moved.push_back(sym.model().coordinates[static_cast<size_t>(i)].name);
-        throw ModelError(sym.model().gravity ? (*sym.model().gravity)[0].loc : SourceLoc{sym.model().file, 0, 0},
-                         fmt::format("no static equilibrium: gravity or a spring's force moves {} and nothing holds {} (every contact "
-                                     "lifted, or a body with no support in that direction)",
-                                     moved.empty() ? std::string("a free direction") : fmt::format("{}", fmt::join(moved, ", ")),
-                                     moved.size() == 1 ? "it" : "them"),
-                         exit_model_error);
-      }
+    } else if (consistent(J)) {
+      // The least-norm step leaves the free directions at the reference.
       dq = J.completeOrthogonalDecomposition().solve(-R);
+    } else {
+      const Eigen::MatrixXd kernel = J.transpose().fullPivLu().kernel();
+      std::vector<std::string> moved;
+      for (Eigen::Index i = 0; i < kernel.rows(); ++i)
+        if (kernel.row(i).lpNorm<Eigen::Infinity>() > 1e-9 && std::fabs(R(i)) > 1e-9 * scale) moved.push_back(sym.model().coordinates[static_cast<size_t>(i)].name);
+      std::vector<std::string> contacts, lifted;
+      for (size_t k = 0; k < m; ++k)
+        if (laws[k].kind == Kind::contact) {
+          contacts.push_back(elements[k].name);
+          if (lifted_at_a_trial[k]) lifted.push_back(elements[k].name);
+        }
+      const SourceLoc at = sym.model().gravity ? (*sym.model().gravity)[0].loc : SourceLoc{sym.model().file, 0, 0};
+      const std::string what = moved.empty() ? std::string("the model") : fmt::format("{}", fmt::join(moved, ", "));
+      if (!contacts.empty() && lifted.size() == contacts.size())
+        throw ModelError(at, fmt::format("no static equilibrium: every contact lifts ({}), so gravity moves {} freely: does gravity "
+                                         "point away from the contacts, or does a contact's elongation have the wrong sign (positive "
+                                         "= \"compression\")?", fmt::join(lifted, ", "), what));
+      throw ModelError(at, fmt::format("no static equilibrium: gravity or a spring's force moves {} and nothing holds {} (a body with no "
+                                       "support in that direction)", what, moved.size() == 1 ? "it" : "them"));
     }
     q += dq;
     if (dq.lpNorm<Eigen::Infinity>() <= 1e-13 * std::max(1.0, q.lpNorm<Eigen::Infinity>()) && R.lpNorm<Eigen::Infinity>() <= 1e-9 * scale)
@@ -203,24 +218,23 @@ StaticEquilibrium static_equilibrium(const SymbolTable& sym, const LinearSystem&
   if (!(R.lpNorm<Eigen::Infinity>() <= 1e-8 * scale)) {
     // Said in the model's words: which contacts lift at the last trial state, which coordinate
     // is out of balance, located at the gravity that loads it.
-    const Eigen::VectorXd e_last = G * q;
     std::vector<std::string> contacts, lifted;
     for (size_t k = 0; k < m; ++k)
       if (laws[k].kind == Kind::contact) {
         contacts.push_back(elements[k].name);
-        if (!rt::in_contact(e_last(static_cast<Eigen::Index>(k)))) lifted.push_back(elements[k].name);
+        if (lifted_at_a_trial[k]) lifted.push_back(elements[k].name);
       }
     Eigen::Index worst = 0;
     R.cwiseAbs().maxCoeff(&worst);
     const SourceLoc at = sym.model().gravity ? (*sym.model().gravity)[0].loc : SourceLoc{sym.model().file, 0, 0};
     if (!contacts.empty() && lifted.size() == contacts.size())
-      throw ModelError(at, fmt::format("no static equilibrium: every contact lifts ({}), so gravity moves '{}' freely: does gravity point "
+      throw ModelError(at, fmt::format("no static equilibrium: every contact lifts ({}), so gravity moves {} freely: does gravity point "
                                        "away from the contacts, or does a contact's elongation have the wrong sign (positive = "
                                        "\"compression\")?", fmt::join(lifted, ", "), sym.model().coordinates[static_cast<size_t>(worst)].name));
     throw ModelError(at, fmt::format("no static equilibrium: the forces on '{}' stay out of balance by {:.3g} after {} Newton iterations{}",
                                      sym.model().coordinates[static_cast<size_t>(worst)].name, R.cwiseAbs().maxCoeff(), st.iterations,
                                      lifted.empty() ? std::string()
-                                                    : fmt::format(" (lifted at the last trial state: {})", fmt::join(lifted, ", "))));
+                                                    : fmt::format(" (lifted at a trial state: {})", fmt::join(lifted, ", "))));
   }
   st.q.assign(q.data(), q.data() + q.size());
   {

@@ -9,6 +9,8 @@
 #              written to PATH in the scratch directory before the blocks after it run; several
 #              blocks with the same PATH are joined, a blank line between, as the file grows
 #   ```toml    (no file=) a reference fragment: parsed with tomllib, not run
+#   ```cpp source=PATH, ```cmake source=PATH
+#              not built here: the repository's file PATH, byte for byte (compared)
 #   ```console, ```text, ```cmake, ```cpp
 #              not run: commands too slow for CI (the tractor's full simulate, the shuttle's sweep,
 #              studies, benchmarks, fuzzing), commands that install or build (apt, scripts/*.sh,
@@ -94,6 +96,10 @@ def test_code_blocks_run(paths, document, tmp_path):
     namespace = {}
     written = {}  # file= PATH -> the text so far
     for line, tag, attributes, body in blocks(paths["source"], document):
+        if "source" in attributes:
+            repository_file = (paths["source"] / attributes["source"]).read_text()
+            assert body == repository_file, f"{document}:{line}: the block is not {attributes['source']}"
+            continue
         if tag in NOT_RUN:
             continue
         if tag == "toml":

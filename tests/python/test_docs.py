@@ -23,7 +23,6 @@
 # as they would from the repository root, and every file a block writes stays out of the tree.
 # The README's Python block is run by test_readme.py (it needs the tractor module), not here.
 import os
-import pathlib
 import re
 import shlex
 import shutil

@@ -27,7 +27,13 @@ add_executable(eomc_tests
   test_nonlinear_simulation.cpp
   test_section_stress.cpp
   test_fast_paths.cpp
-  test_generated_models.cpp)
+  test_generated_models.cpp
+  runtime/test_event_location.cpp
+  runtime/test_cvode_events.cpp
+  runtime/test_run_validation.cpp
+  runtime/test_road_synthesis.cpp
+  runtime/test_state_space.cpp
+  runtime/test_cvode_integration.cpp)
 target_link_libraries(eomc_tests PRIVATE eomc_generator eomc_runtime eomc_model_tractor GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(eomc_tests PRIVATE
   EOMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -112,7 +112,25 @@ void run_cvode(NonlinearRun& run) {
   Callbacks cb{&run, {}};
   Resources r;
   double t = p.t0;
-  Eigen::VectorXd x = p.x0, g_now = run.g0, g_at, x_out(run.n);
+  Eigen::VectorXd x = p.x0, g_at, x_out(run.n);
+  // The side of each switching function (contact_side at t0), changed only by an event: at a
+  // root CVODE's direction decides it, not the sign of g there, which may be exactly zero (a
+  // release returned with g = 0 would otherwise look like contact still, and be recorded a step
+  // later as a crossing that was not located).
+  std::vector<bool> side(static_cast<size_t>(run.n_events));
+  for (int k = 0; k < run.n_events; ++k) side[static_cast<size_t>(k)] = contact_side(run.g0[k]);
+  std::vector<int> roots(static_cast<size_t>(run.n_events));
+  // The last (re)start and g there: a function exactly zero at a restart is inactive in CVODE's
+  // root finding until it moves away from zero, and then on the side it moved to; if that is a
+  // change of side, the event is at the restart itself (where g = 0).
+  double t_restart = t;
+  Eigen::VectorXd g_restart = run.g0;
+  auto record = [&](const ContactEvent& e) {
+    // In time order (an event at the restart may follow a later one of a lower index).
+    auto at = std::upper_bound(res.events.begin(), res.events.end(), e.t,
+                               [](double te, const ContactEvent& o) { return te < o.t; });
+    res.events.insert(at, e);
+  };
 
   // Counters of the current CVODE history, added to the run's before each restart and at the end.
   auto add_counters = [&] {
@@ -167,6 +185,8 @@ void run_cvode(NonlinearRun& run) {
   auto restart = [&](double at) {
     add_counters();
     to_y(x);
+    t_restart = at;
+    run.events(at, x, g_restart);
     cb.error.clear();
     const int rc = CVodeReInit(r.mem, at, r.y);
     ++res.restarts;
@@ -198,18 +218,33 @@ void run_cvode(NonlinearRun& run) {
       from_y(x);
       if (!x.allFinite()) {
         add_counters();
-        return run.fail(NonlinearStatus::blew_up, t_ret, "the state is not finite");
+        return run.fail(NonlinearStatus::blew_up, t_ret, "the state is not finite: " + run.non_finite_entry(x));
       }
       if (!run.count_step(t_ret)) return add_counters();
       run.samples_until(t_ret, dense);
       run.events(t_ret, x, g_at);
-      // At a root CVODE returns the first point it knows to be across (or on zero); a side
-      // change at a plain step's end is a root CVODE did not report (g exactly zero on entry).
+      // At a root CVODE returns the root it located (its g may be on either side of zero, or
+      // zero) with the direction of each function that has one there: +1 rising (a touch-down,
+      // now in contact), -1 falling (a release, now lifted). A side change at a plain step's end
+      // is a root CVODE did not report (g exactly zero at a restart, then inactive): recorded at
+      // the step's end as not located.
       const bool at_root = flag == CV_ROOT_RETURN;
-      for (int k = 0; k < run.n_events; ++k)
-        if (contact_side(g_at[k]) != contact_side(g_now[k]))
-          res.events.push_back({k, t_ret, contact_side(g_at[k]), at_root, step_start, t_ret});
-      g_now = g_at;
+      if (at_root && (flag = CVodeGetRootInfo(r.mem, roots.data())) != CV_SUCCESS) {
+        add_counters();
+        return failed(flag, "CVodeGetRootInfo");
+      }
+      for (int k = 0; k < run.n_events; ++k) {
+        const size_t i = static_cast<size_t>(k);
+        if (at_root && roots[i] != 0) {
+          const bool rising = roots[i] > 0;
+          if (rising != side[i]) record({k, t_ret, rising, true, step_start, t_ret});
+          side[i] = rising;
+        } else if (contact_side(g_at[k]) != side[i]) {
+          side[i] = contact_side(g_at[k]);
+          if (g_restart[k] == 0) record({k, t_restart, side[i], true, t_restart, t_restart});
+          else record({k, t_ret, side[i], false, step_start, t_ret});
+        }
+      }
       t = t_ret;
       run.step_point(t, x);
       run.report_progress(t);

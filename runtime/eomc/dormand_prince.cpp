@@ -122,6 +122,7 @@ StepStatus DormandPrince54::step(const Rhs& f, double& t, Eigen::VectorXd& x, do
     const double hs = dir * h;
     const double t_new = last ? t_end : t + hs;  // land on t_end exactly, not t + (t_end - t)
 
+    t_trial_ = t_new;
     const int rc = stages(f, t, x, hs, t_new);
     if (rc == 0 && !(x5_.allFinite() && k_[6].allFinite())) return StepStatus::blew_up;
     if (rc != 0) {

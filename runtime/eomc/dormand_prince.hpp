@@ -54,6 +54,10 @@ class DormandPrince54 {
   Eigen::VectorXd interpolate(double t) const;
   double t_prev() const { return t_prev_; }
   double t_curr() const { return t_curr_; }
+  // The 5th-order solution of the last step tried, accepted or not (after blew_up: the trial
+  // state that was not finite, or whose derivative or error was not), and where it was.
+  const Eigen::VectorXd& trial_state() const { return x5_; }
+  double trial_time() const { return t_trial_; }
 
   // Integrates x from t0 to t1 and calls at_output(t, x) at t0, at every multiple k *
   // output_interval strictly between t0 and t1 (from the dense output, so outputs never shorten
@@ -92,6 +96,7 @@ class DormandPrince54 {
   Eigen::VectorXd x_curr_;  // the state at t_curr_, to recognise when k_[0] can be reused
   double t_prev_ = 0;
   double t_curr_ = 0;
+  double t_trial_ = 0;
 
   long accepted_ = 0;
   long rejected_ = 0;

@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "eomc/stability.hpp"
+
 namespace eomc::rt::detail {
 
 NonlinearRun::NonlinearRun(const NonlinearModel& model_, const NonlinearProblem& problem_,
@@ -35,25 +37,86 @@ bool NonlinearRun::valid() {
   if (problem.x0.size() != n)
     return bad(fmt::format("the initial state has {} entries, the model {} has {} states", problem.x0.size(),
                            model.model_name(), n));
-  if (!problem.x0.allFinite()) return bad("the initial state is not finite");
+  if (!problem.x0.allFinite()) return bad(fmt::format("the initial state is not finite: {}", non_finite_entry(problem.x0)));
   if (!(std::isfinite(problem.t0) && std::isfinite(problem.t1) && problem.t1 > problem.t0))
     return bad(fmt::format("the time span [{}, {}] s is empty or not finite", problem.t0, problem.t1));
   const bool fixed = options.method == NonlinearMethod::rkg || options.method == NonlinearMethod::rk4;
-  if (fixed && !(options.h > 0 && std::isfinite(options.h)))
-    return bad(fmt::format("the step h = {} s must be positive", options.h));
-  if (!fixed && !(options.rtol > 0 && options.atol > 0))
-    return bad(fmt::format("the tolerances rtol = {} and atol = {} must be positive", options.rtol, options.atol));
-  if (!(options.output_interval >= 0)) return bad("the output interval must not be negative");
-  if (!fixed && !(dt_out_ > 0)) return bad("the output interval (or h) must be positive");
+  const double span = problem.t1 - problem.t0;
+  if (!(options.h > 0 && std::isfinite(options.h)))
+    return bad(fmt::format("the step h = {} s must be positive and finite", options.h));
+  if (!fixed) {
+    const std::string why = tolerance_problem(options.rtol, options.atol, problem.x0);
+    if (!why.empty()) return bad(why);
+  }
+  if (!(options.output_interval >= 0 && std::isfinite(options.output_interval)))
+    return bad(fmt::format("the output interval {} s must be finite and not negative", options.output_interval));
+  // The run's size, before anything is allocated: the fixed steps, the samples, the trace.
+  const double words_per_sample = sample_words(n, m), words_per_step = options.record_steps ? step_point_words(n) : 0;
+  double samples = 0;
+  if (fixed) {
+    const double steps = std::max(1.0, std::round(span / options.h));
+    if (steps > max_run_steps)
+      return bad(fmt::format("the step h = {:g} s over {:g} s is {:g} steps; a run may have at most {:g} (max_run_steps)", options.h,
+                             span, steps, max_run_steps));
+    const double every = options.output_interval > 0 ? std::max(1.0, std::round(options.output_interval / options.h)) : 1;
+    samples = std::floor(steps / every) + 2;
+    trace_limit_ = static_cast<long>(steps) + 1;
+  } else {
+    samples = std::floor(span / dt_out_) + 2;
+  }
+  const double words = samples * words_per_sample + (fixed ? static_cast<double>(trace_limit_) * words_per_step : 0);
+  if (words > max_stored_words)
+    return bad(fmt::format("{:g} output samples of {} states and {} inputs{} would store {:.3g} GB; a run may store at most {:.3g} GB "
+                           "(max_stored_words); give a longer output interval{}",
+                           samples, n, m, fixed && options.record_steps ? " and the trace of every step" : "", 8e-9 * words,
+                           8e-9 * max_stored_words, fixed ? " or a longer step" : ""));
+  words_ = samples * words_per_sample;
   u_.setZero(m);
   if (problem.inputs) {
     problem.inputs(problem.t0, u_);
     if (u_.size() != m)
       return bad(fmt::format("the inputs have {} entries, the model {} has {} inputs", u_.size(), model.model_name(), m));
+    if (!u_.allFinite()) return bad(fmt::format("the inputs at t0 = {} s are not finite", problem.t0));
   }
   events(problem.t0, problem.x0, g0);
+  // An explicit method at a step beyond its stability limit at the initial state (the tangent
+  // there, the Jacobian of the branch the model is on) grows without bound while the model stays
+  // near that state: refused, as the linear path stops such a run.
+  if (fixed) {
+    StabilityLimit s;
+    if (!tangent_limit(problem.t0, problem.x0, s))
+      return bad(fmt::format("the model's Jacobian at the initial state is not available (it failed or is not finite)"));
+    if (options.h > s.h_max)
+      return bad(fmt::format("the step h = {:g} s is beyond {}'s stability limit at the initial state: the tangent (Jacobian) at t = {:g} s "
+                             "has the eigenvalue {:.6g}{:+.6g}i 1/s (largest magnitude {:.6g} 1/s), which needs h < {:.6g} s; use a "
+                             "smaller step, dopri5 or cvode",
+                             options.h, method, problem.t0, s.limiting_eigenvalue.real(), s.limiting_eigenvalue.imag(),
+                             s.max_eigenvalue_magnitude, s.h_max));
+  }
   result.t_stop = problem.t0;
   return true;
+}
+
+bool NonlinearRun::tangent_limit(double t, const Eigen::VectorXd& x, StabilityLimit& limit) {
+  Eigen::MatrixXd J(n, n);
+  if (model.jacobian(t, x.data(), inputs(t).data(), J.data()) != 0 || !J.allFinite()) return false;
+  limit = rk4_step_limit(J);
+  return true;
+}
+
+std::string NonlinearRun::non_finite_entry(const Eigen::VectorXd& x) const {
+  std::string out;
+  int listed = 0;
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    if (std::isfinite(x[i])) continue;
+    if (++listed > 4) {
+      out += ", ...";
+      break;
+    }
+    const char* name = i < n ? model.state_name(static_cast<int>(i)) : "?";
+    out += fmt::format("{}state {} ('{}') = {}", out.empty() ? "" : ", ", i, name, std::isnan(x[i]) ? "NaN" : x[i] > 0 ? "+inf" : "-inf");
+  }
+  return out;
 }
 
 const Eigen::VectorXd& NonlinearRun::inputs(double t) {
@@ -89,12 +152,22 @@ void NonlinearRun::step_point(double t, const Eigen::VectorXd& x) {
 
 bool NonlinearRun::count_step(double t) {
   ++result.accepted_steps;
-  if (result.accepted_steps <= options.max_steps) return true;
-  fail(NonlinearStatus::too_many_steps, t,
-       fmt::format("the run needed more than {} steps (max_steps); the model may chatter at a switching surface "
-                   "or the tolerance is too tight",
-                   options.max_steps));
-  return false;
+  if (result.accepted_steps > options.max_steps) {
+    fail(NonlinearStatus::too_many_steps, t,
+         fmt::format("the run needed more than {} steps (max_steps); the model may chatter at a switching surface "
+                     "or the tolerance is too tight",
+                     options.max_steps));
+    return false;
+  }
+  // An adaptive run's trace grows with its steps, which no check before the run can bound.
+  if (options.record_steps && static_cast<double>(result.accepted_steps) * step_point_words(n) + words_ > max_stored_words) {
+    fail(NonlinearStatus::too_many_steps, t,
+         fmt::format("the trace of {} steps and the samples would store more than {:.3g} GB (max_stored_words); record fewer steps "
+                     "(record_steps) or loosen the tolerance",
+                     result.accepted_steps, 8e-9 * max_stored_words));
+    return false;
+  }
+  return true;
 }
 
 void NonlinearRun::fail(NonlinearStatus status, double t, std::string message) {

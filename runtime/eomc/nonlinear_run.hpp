@@ -9,6 +9,7 @@
 #include <Eigen/Dense>
 
 #include "eomc/nonlinear_simulation.hpp"
+#include "eomc/stability.hpp"
 
 namespace eomc::rt::detail {
 
@@ -21,8 +22,15 @@ class NonlinearRun {
   NonlinearRun(const NonlinearModel& model, const NonlinearProblem& problem, const NonlinearOptions& options,
                NonlinearResult& result);
 
-  // Checks the problem and options; on failure sets the result's status and message.
+  // Checks the problem and options (see NonlinearOptions: the step, the tolerances, the run's
+  // size against max_run_steps and max_stored_words, a fixed step against the stability limit
+  // at the initial state); on failure sets the result's status and message.
   bool valid();
+  // The RK4 step limit of the model's tangent (Jacobian) at (t, x); false if it is not available.
+  bool tangent_limit(double t, const Eigen::VectorXd& x, StabilityLimit& limit);
+  // "state i ('name') = NaN, ..." for the non-finite entries of a state vector (the first four);
+  // empty if there are none.
+  std::string non_finite_entry(const Eigen::VectorXd& x) const;
 
   const NonlinearModel& model;
   const NonlinearProblem& problem;
@@ -52,6 +60,8 @@ class NonlinearRun {
   double dt_out_ = 0;  // output grid spacing (adaptive methods)
   long k_out_ = 1;     // index of the next grid time t0 + k * dt_out
   long progress_every_ = 100;  // adaptive methods: every 100 steps; fixed: 1 % of the run
+  long trace_limit_ = 0;       // fixed-step methods: the trace's length
+  double words_ = 0;           // the samples' size, as counted against max_stored_words
 };
 
 // "<method> stopped at t = ... s: <cause>" in the runtime's diagnosis style.

@@ -17,6 +17,7 @@ enum class StepStatus {
   rhs_failed,   // the right-hand side returned a non-zero status
   step_too_small,  // an adaptive method could not meet its tolerance
   blew_up,      // the state became non-finite or grew without bound
+  invalid_problem,  // simulate() only: the problem or options were refused before stepping
 };
 
 }  // namespace eomc::rt

@@ -32,6 +32,20 @@ bool parse_method(const std::string& name, Method& out) {
   return false;
 }
 
+std::string tolerance_problem(double rtol, double atol, const Eigen::VectorXd& x0) {
+  if (!(rtol >= min_rtol && rtol <= max_rtol))
+    return fmt::format("the relative tolerance rtol = {:g} must be in [{:g}, {:g}] (below {:g} the error test asks for less than "
+                       "rounding; above {:g} it controls nothing)",
+                       rtol, min_rtol, max_rtol, min_rtol, max_rtol);
+  const double atol_max = max_atol_fraction * std::max(1.0, x0.size() ? x0.cwiseAbs().maxCoeff() : 0.0);
+  if (!(atol > 0 && atol <= atol_max))
+    return fmt::format("the absolute tolerance atol = {:g} must be positive and at most {:g} ({:g} times the larger of 1 and the "
+                       "initial state's largest entry)",
+                       atol, atol_max, max_atol_fraction);
+  return "";
+}
+
+
 namespace {
 
 // The explanation of an explicit method's blow-up, from the state matrix's eigenvalues.
@@ -48,8 +62,55 @@ std::string instability_message(const SimulationProblem& p, const SimulationOpti
 
 }  // namespace
 
+namespace {
+
+// Why a linear run is refused before it starts (empty if it is not): the sizes, the span, the
+// step, the tolerances and the run's size against max_run_steps and max_stored_words.
+std::string problem_error(const SimulationProblem& p, const SimulationOptions& o) {
+  const Eigen::Index n = p.A.rows(), m = p.B.cols();
+  if (p.A.cols() != n || p.B.rows() != n)
+    return fmt::format("A is {}x{} and B {}x{}: A must be square and B have its rows", n, p.A.cols(), p.B.rows(), m);
+  if (p.x0.size() != n) return fmt::format("the initial state has {} entries, the model {} states", p.x0.size(), n);
+  if (!p.x0.allFinite()) return "the initial state is not finite";
+  if (!(std::isfinite(p.t0) && std::isfinite(p.t1) && p.t1 > p.t0))
+    return fmt::format("the time span [{}, {}] s is empty or not finite", p.t0, p.t1);
+  const double span = p.t1 - p.t0;
+  if (!(o.h > 0 && std::isfinite(o.h))) return fmt::format("the step h = {} s must be positive and finite", o.h);
+  if (o.h > span) return fmt::format("the step h = {:g} s is longer than the time span {:g} s", o.h, span);
+  if (o.output_every < 1) return fmt::format("output_every = {} must be at least 1", o.output_every);
+  if (!(o.output_interval >= 0 && std::isfinite(o.output_interval)))
+    return fmt::format("the output interval {} s must be finite and not negative", o.output_interval);
+  double samples = 0;
+  if (o.method == Method::dopri5) {
+    const std::string why = tolerance_problem(o.rtol, o.atol, p.x0);
+    if (!why.empty()) return why;
+    const double dt_out = o.output_interval > 0 ? o.output_interval : o.h * o.output_every;
+    samples = std::floor(span / dt_out) + 2;
+  } else {
+    const double steps = std::round(span / o.h);
+    if (steps > max_run_steps)
+      return fmt::format("the step h = {:g} s over {:g} s is {:g} steps; a run may have at most {:g} (max_run_steps)", o.h, span, steps,
+                         max_run_steps);
+    samples = std::floor(steps / o.output_every) + 2;
+  }
+  const double words = samples * sample_words(static_cast<int>(n), static_cast<int>(m));
+  if (words > max_stored_words)
+    return fmt::format("{:g} output samples of {} states and {} inputs would store {:.3g} GB; a run may store at most {:.3g} GB "
+                       "(max_stored_words); keep fewer samples (output_every, output_interval) or take a longer step",
+                       samples, n, m, 8e-9 * words, 8e-9 * max_stored_words);
+  return "";
+}
+
+}  // namespace
+
 SimulationResult simulate(const SimulationProblem& p, const SimulationOptions& o) {
   SimulationResult res;
+  res.t_stop = p.t0;
+  if (const std::string why = problem_error(p, o); !why.empty()) {
+    res.status = StepStatus::invalid_problem;
+    res.message = fmt::format("{}: {}", method_name(o.method), why);
+    return res;
+  }
   const Eigen::Index m = p.B.cols();
   Eigen::VectorXd x = p.x0;
   // u is a function of t alone, so its last value is kept: a Runge-Kutta step asks for it at

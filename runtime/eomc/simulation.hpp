@@ -46,6 +46,28 @@ struct Sample {
   Eigen::VectorXd x, u;
 };
 
+// The limits of a run, checked by simulate() and simulate_nonlinear() before anything is
+// allocated (a step given on the command line bypasses the scenario's own check; at --step 1e-12
+// the samples alone would need terabytes):
+//   - a fixed-step run takes at most max_run_steps steps, round((t1 - t0) / h) (the scenario's
+//     max_scenario_steps is the same number);
+//   - the stored samples (and a nonlinear run's trace of every step) hold at most
+//     max_stored_words 8-byte words, 2 GiB: a Sample counts sample_words(n, m) = n + m + 9 (its
+//     time, x and u, the two vectors' headers and heap bookkeeping), a StepPoint n + 5.
+inline constexpr double max_run_steps = 1e8;
+inline constexpr double max_stored_words = 268435456.0;  // 2^28
+constexpr double sample_words(int n_states, int n_inputs) { return n_states + n_inputs + 9.0; }
+constexpr double step_point_words(int n_states) { return n_states + 5.0; }
+
+// The tolerances of the adaptive methods (dopri5, cvode): rtol in [min_rtol, max_rtol] (below
+// 1e-14, a few hundred rounding errors, the error test cannot be met and the step collapses;
+// above 0.1 the error is not controlled at all), atol > 0 (a component passing through zero
+// has no other error scale) and at most max_atol_fraction times max(1, |x0|_inf), 1 mm for a
+// model in metres near its reference (a looser atol lets every small motion go uncontrolled).
+inline constexpr double min_rtol = 1e-14, max_rtol = 0.1, max_atol_fraction = 1e-3;
+// Why the tolerances are refused, in words; empty if they are accepted.
+std::string tolerance_problem(double rtol, double atol, const Eigen::VectorXd& x0);
+
 struct SimulationResult {
   StepStatus status = StepStatus::ok;
   std::string message;  // empty on success; the diagnosis otherwise

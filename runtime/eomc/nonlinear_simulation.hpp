@@ -2,7 +2,10 @@
 // method and CVODE locate each root of a switching function and restart there, so no step
 // straddles a kink of the force law; the fixed-step methods step across and say so. A root is
 // found when g has changed side at the ends of a step: a contact that closes and opens again
-// within one step goes unseen (bound the step with max_step if that matters).
+// within one step goes unseen (bound the step with max_step if that matters). Each function's
+// side (contact for g >= 0) is kept by the run and changed only by its events: a located root
+// decides the new side by its direction (CVODE's root direction; dopri5's bracket), not by the
+// sign of g at the restart point, which may be exactly zero or a rounding error back across.
 #pragma once
 
 #include <functional>
@@ -30,11 +33,17 @@ struct NonlinearProblem {
 
 struct NonlinearOptions {
   NonlinearMethod method = NonlinearMethod::dopri5;
-  double h = 1e-3;               // fixed step (rkg, rk4); first step tried by dopri5 (<= 0: HNW
-                                 // guess); cvode chooses its own
+  double h = 1e-3;               // fixed step (rkg, rk4); first step tried by dopri5; cvode
+                                 // chooses its own. Positive and finite for every method (it is
+                                 // the output spacing when output_interval is 0); a fixed-step
+                                 // run has at most max_run_steps steps and h within the RK4
+                                 // stability limit of the model's tangent at (t0, x0)
   double output_interval = 0;    // samples at t0 + k * output_interval (0: every h); fixed-step
-                                 // methods sample every round(output_interval / h)-th step
-  double rtol = 1e-8, atol = 1e-10;  // dopri5, cvode
+                                 // methods sample every round(output_interval / h)-th step. The
+                                 // samples and the trace may hold at most max_stored_words
+  double rtol = 1e-8, atol = 1e-10;  // dopri5, cvode: the rules of tolerance_problem()
+                                     // (simulation.hpp): rtol in [1e-14, 0.1], 0 < atol <=
+                                     // 1e-3 max(1, |x0|_inf)
   double max_step = 0;           // dopri5, cvode: largest step (<= 0: unbounded)
   double event_rtol = 1e-12;     // dopri5: root bracket width relative to max(|t|, step)
   long max_steps = 10'000'000;   // all methods: the run stops with a diagnosis after this many steps
@@ -44,12 +53,17 @@ struct NonlinearOptions {
 
 enum class NonlinearStatus {
   ok = 0,
-  invalid_problem,  // x0 of the wrong size, t1 <= t0, h <= 0, a tolerance <= 0
+  invalid_problem,  // refused before stepping: x0 of the wrong size or not finite, t1 <= t0,
+                    // h not positive or not finite, a tolerance outside its rule, the run
+                    // above max_run_steps or max_stored_words, a fixed step beyond the
+                    // stability limit at the initial state
   rhs_failed,       // the model's rhs, jacobian or events failed (returned non-zero)
   step_too_small,   // an adaptive method could not meet its tolerance
-  blew_up,          // the state became non-finite
+  blew_up,          // the state became non-finite (the message names the columns and the
+                    // time), or a fixed-step run grew beyond 1e3 times the scale of x0 and u
+                    // at a step beyond the stability limit of a branch it met
   solver_failed,    // CVODE: Newton or linear solver failure, or another CVODE error
-  too_many_steps,   // options.max_steps reached
+  too_many_steps,   // options.max_steps reached, or an adaptive run's trace past max_stored_words
 };
 const char* nonlinear_status_name(NonlinearStatus s);
 

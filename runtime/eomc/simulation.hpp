@@ -76,6 +76,11 @@ struct SimulationResult {
   long steps = 0;
 };
 
+// Refuses (status invalid_problem, "<method>: <why>" in the message, no samples) before
+// stepping: A, B and x0 of inconsistent sizes, x0 not finite, t1 <= t0, h not positive or
+// finite or longer than t1 - t0, output_every < 1, dopri5's tolerances outside
+// tolerance_problem()'s rules, more than max_run_steps fixed steps, samples above
+// max_stored_words.
 SimulationResult simulate(const SimulationProblem& problem, const SimulationOptions& options);
 
 }  // namespace eomc::rt

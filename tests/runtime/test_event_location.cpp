@@ -196,8 +196,9 @@ TEST_P(LawEvents, AsymmetricDampingSwitchesAtEachTurningPoint) {
   p.x0 = Eigen::Vector2d(x0, 0);
   p.t1 = 2 * tb + tr + 0.05;
   const NonlinearResult r = simulate_nonlinear(model, p, adaptive(GetParam(), rtol, atol));
-  // The rate function crosses zero at |g'| = |x''| = k |x| / m, at least 400 * 0.005 = 2 m/s^2
-  // at these turning points (|x| there is above 5 mm: 10 mm damped by at most e^(-pi zeta)).
+  // The rate function crosses zero at |g'| = |x''| = k |x| / m: at the turning points |x| is
+  // 10 mm times e^(-pi zeta / sqrt(1 - zeta^2)) per half swing (0.73 bound, 0.37 rebound),
+  // 2 mm at the last, so |g'| >= 0.79 m/s^2.
   check_events(r, want, time_tolerance(GetParam()), "asymmetric damping");
   // The start on the surface is located at t0 itself (CVODE: g = 0 there, then inactive until
   // it moves away; dopri5: the bracket [t0, first step] shrunk to its event_rtol width).

@@ -22,7 +22,11 @@ StateSpace state_space(Eigen::MatrixXd M, Eigen::MatrixXd C, Eigen::MatrixXd K, 
   rhs << -K, -C, By, Byd, BF;
   Eigen::LDLT<Eigen::MatrixXd> ldlt(M);
   s.G = ldlt.solve(rhs);
-  s.ok = ldlt.info() == Eigen::Success && ldlt.isPositive() && rhs.allFinite() && s.G.allFinite();
+  // isPositive() accepts a zero pivot (positive semi-definite), which LDLT's solve then treats as
+  // a zero acceleration: a coordinate without mass that was not condensed. Every pivot must be
+  // positive.
+  s.ok = ldlt.info() == Eigen::Success && ldlt.isPositive() && (ldlt.vectorD().array() > 0).all() && rhs.allFinite() &&
+         s.G.allFinite();
   s.A = Eigen::MatrixXd::Zero(2 * n, 2 * n);
   s.A.topRightCorner(n, n).setIdentity();
   s.A.bottomRows(n) = s.G.leftCols(2 * n);

@@ -52,7 +52,7 @@ double window_mean(F&& f) {
   return sum / M;
 }
 
-TEST(RoadSynthesis, MeanSquareIsThePsdIntegral) {
+TEST(RoadSynthesisDirect, MeanSquareIsThePsdIntegral) {
   const RoadExcitation r = road(TrackCoherence::Kind::independent);
   const RoadSynthesis s = eomc::rt::synthesize_road(r, columns, from_hz, to_hz, harmonics, 7);
   ASSERT_EQ(s.omega.size(), static_cast<size_t>(harmonics));
@@ -84,7 +84,7 @@ TEST(RoadSynthesis, MeanSquareIsThePsdIntegral) {
   EXPECT_NEAR(ms_rate, rate, 1e-12 * rate);
 }
 
-TEST(RoadSynthesis, SameSeedSameRoad) {
+TEST(RoadSynthesisDirect, SameSeedSameRoad) {
   const RoadExcitation r = road(TrackCoherence::Kind::independent);
   const RoadSynthesis a = eomc::rt::synthesize_road(r, columns, from_hz, to_hz, harmonics, 42);
   const RoadSynthesis b = eomc::rt::synthesize_road(r, columns, from_hz, to_hz, harmonics, 42);
@@ -106,7 +106,7 @@ TEST(RoadSynthesis, SameSeedSameRoad) {
   EXPECT_EQ(za, zb);
 }
 
-TEST(RoadSynthesis, WheelDelaysAreExact) {
+TEST(RoadSynthesisDirect, WheelDelaysAreExact) {
   const RoadExcitation r = road(TrackCoherence::Kind::independent);
   const RoadSynthesis s = eomc::rt::synthesize_road(r, columns, from_hz, to_hz, harmonics, 3);
   ASSERT_EQ(s.wheels.size(), 3u);
@@ -129,7 +129,7 @@ TEST(RoadSynthesis, WheelDelaysAreExact) {
   }
 }
 
-TEST(RoadSynthesis, CoherenceOfTheTracks) {
+TEST(RoadSynthesisDirect, CoherenceOfTheTracks) {
   // Identical tracks: the right track is the left one, bit for bit.
   const RoadSynthesis same = eomc::rt::synthesize_road(road(TrackCoherence::Kind::identical), columns, from_hz, to_hz, harmonics, 5);
   for (double t : {0.0, 0.9, 11.1}) {

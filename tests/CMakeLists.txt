@@ -30,9 +30,16 @@ add_executable(eomc_tests
   runtime/test_svg_plot.cpp
   runtime/test_fast_paths.cpp
   runtime/test_nonlinear_simulation.cpp
+  runtime/test_event_location.cpp
+  runtime/test_cvode_events.cpp
+  runtime/test_run_validation.cpp
+  runtime/test_road_synthesis.cpp
+  runtime/test_state_space.cpp
+  runtime/test_cvode_integration.cpp
   models/test_tractor.cpp
   models/test_shuttle.cpp
-  models/test_tram.cpp)
+  models/test_tram.cpp
+  commands/test_simulate_files.cpp)
 target_link_libraries(eomc_tests PRIVATE eomc_generator eomc_runtime eomc_model_tractor GTest::gtest_main nlohmann_json::nlohmann_json)
 target_include_directories(eomc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_definitions(eomc_tests PRIVATE

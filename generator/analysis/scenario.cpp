@@ -62,9 +62,9 @@ Scenario load_scenario_from_string(const std::string& source, const std::string&
   if (auto n = t.get("atol")) s.atol = number_of(r, *n, "atol");
   if (!(s.rtol >= min_rtol && s.rtol <= max_rtol))
     r.fail(r.loc(*t.get("rtol")), fmt::format("rtol must lie in [{:g}, {:g}] (a relative error per step), got {:g}", min_rtol, max_rtol, s.rtol));
-  if (!(s.atol >= 0 && s.atol <= max_atol))
+  if (!(s.atol > 0 && s.atol <= max_atol))
     r.fail(r.loc(*t.get("atol")),
-           fmt::format("atol must lie in [0, {:g}] (an absolute error per step, in the state's units), got {:g}", max_atol, s.atol));
+           fmt::format("atol must lie in (0, {:g}] (an absolute error per step, in the state's units), got {:g}", max_atol, s.atol));
   if (auto n = t.get("output_every")) {
     auto i = n->as_integer();
     if (!i || i->get() < 1) r.fail(r.loc(*n), "output_every must be a positive integer");

@@ -10,6 +10,7 @@
 #include <ginac/ginac.h>
 
 #include "eomc/expression_program.hpp"
+#include "eomc/simulation.hpp"
 #include "model/model_ir.hpp"
 #include "model/symbols.hpp"
 
@@ -62,10 +63,11 @@ struct Scenario {
 };
 
 // At most this many steps (duration / step) in a scenario or one of its cases, or with --step.
-inline constexpr double max_scenario_steps = 1e8;
+inline constexpr double max_scenario_steps = rt::max_run_steps;
 // The adaptive methods' tolerances (dopri5, cvode): rtol in [1e-14, 0.1] (below, the error
-// control asks for less than double precision resolves), atol in [0, 1e-2] model units.
-inline constexpr double min_rtol = 1e-14, max_rtol = 0.1, max_atol = 1e-2;
+// control asks for less than double precision resolves), atol in (0, 1e-3] model units (the
+// runtime's own bound for a state that starts at rest, rt::simulate).
+inline constexpr double min_rtol = 1e-14, max_rtol = 0.1, max_atol = 1e-3;
 // A [road] may have at most this many harmonics, and harmonics x steps at most this many
 // evaluations (the synthesis sums every harmonic at every input evaluation).
 inline constexpr long long max_road_harmonics = 100000;

@@ -78,8 +78,8 @@ CaseIntegration case_integration(const SimulateRequest& req, const Scenario& sc,
   ci.h = req.step ? *req.step : c.step ? *c.step : sc.step;
   if (req.rtol && !(*req.rtol >= min_rtol && *req.rtol <= max_rtol))
     throw usage_error("--rtol", fmt::format("rtol must lie in [{:g}, {:g}], got {}", min_rtol, max_rtol, *req.rtol));
-  if (req.atol && !(*req.atol >= 0 && *req.atol <= max_atol))
-    throw usage_error("--atol", fmt::format("atol must lie in [0, {:g}], got {}", max_atol, *req.atol));
+  if (req.atol && !(*req.atol > 0 && *req.atol <= max_atol))
+    throw usage_error("--atol", fmt::format("atol must lie in (0, {:g}], got {}", max_atol, *req.atol));
   ci.rtol = req.rtol ? *req.rtol : sc.rtol;
   ci.atol = req.atol ? *req.atol : sc.atol;
   return ci;

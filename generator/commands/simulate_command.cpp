@@ -55,10 +55,10 @@ int write_runs(const SimulateRequest& req, const std::string& output_dir, std::o
     if (run.nonlinear) {
       // Every switching event, and each contact's loss intervals: located (adaptive, CVODE) or
       // the step that crossed it (fixed step).
-      std::string ev = "event,time,direction,located,step_start\n";
+      std::string ev = "event,time,direction,located,step_start,t_estimate\n";
       for (const auto& e : run.events)
-        ev += fmt::format("{},{:.12g},{},{},{:.12g}\n", run.event_names[static_cast<size_t>(e.event)], e.t, e.rising ? "engage" : "release",
-                          e.located ? "yes" : "no", e.step_start);
+        ev += fmt::format("{},{:.12g},{},{},{:.12g},{:.12g}\n", run.event_names[static_cast<size_t>(e.event)], e.t,
+                          e.rising ? "engage" : "release", e.located ? "yes" : "no", e.step_start, e.t_estimate);
       files.push_back({dir / (run.name + "_events.csv"), ev});
       std::string loss = "contact,lifted_from,lifted_to,duration\n";
       for (const auto& l : run.loss_intervals)

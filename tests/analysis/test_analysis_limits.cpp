@@ -78,7 +78,7 @@ TEST(ScenarioLimits, TolerancesOutsideTheirRangeAreLocatedAtTheirKeys) {
   EXPECT_EQ(refused("[scenario]\nrtol = 1e6\n"), "s.toml:2:8: error: rtol must lie in [1e-14, 0.1] (a relative error per step), got 1e+06");
   EXPECT_EQ(refused("[scenario]\nrtol = 1e-20\n"), "s.toml:2:8: error: rtol must lie in [1e-14, 0.1] (a relative error per step), got 1e-20");
   EXPECT_EQ(refused("[scenario]\natol = 1e300\n"),
-            "s.toml:2:8: error: atol must lie in [0, 0.01] (an absolute error per step, in the state's units), got 1e+300");
+            "s.toml:2:8: error: atol must lie in (0, 0.001] (an absolute error per step, in the state's units), got 1e+300");
   EXPECT_EQ(refused("[scenario]\nrtol = 1e-6\natol = 1e-9\n"), "accepted");
 }
 

@@ -9,6 +9,7 @@
 
 #include "derive/solve.hpp"
 #include "model/model_error.hpp"
+#include "output/canonical_order.hpp"
 
 namespace eomc {
 
@@ -39,17 +40,10 @@ std::vector<NamedMatrix> matrices_of(const LinearSystem& sys) {
 
 }  // namespace
 
-std::string latex(const GiNaC::ex& e) {
-  std::ostringstream os;
-  os << GiNaC::latex << e;
-  return os.str();
-}
+// In canonical order (canonical_order.hpp), never in GiNaC's hash order.
+std::string latex(const GiNaC::ex& e) { return canonical_latex(e); }
 
-std::string plain(const GiNaC::ex& e) {
-  std::ostringstream os;
-  os << GiNaC::dflt << e;
-  return os.str();
-}
+std::string plain(const GiNaC::ex& e) { return canonical_text(e); }
 
 std::string tex_name(const std::string& name) {
   std::string out;

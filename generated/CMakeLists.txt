@@ -1,9 +1,12 @@
 # The emitted solvers of this repository, regenerated at build time from their model files
-# (cmake/eomc.cmake) into committed snapshots (OUTPUT_DIR): tests/test_emit.cpp checks that the
-# committed files are fresh. With EOMC_PYTHON the tractor is also a Python module
+# (cmake/eomc.cmake) into committed snapshots (OUTPUT_DIR): tests/test_emit.cpp (the tractor) and
+# tests/output/test_canonical_order.cpp (the shuttle, with its massless
+# coordinates, and the tram, with its bonds) check that the committed files are fresh. With EOMC_PYTHON the tractor is also a Python module
 # (build/python/tractor*.so).
 if(EOMC_PYTHON)
   eomc_add_model(TARGET eomc_model_tractor MODEL ../models/tractor.toml OUTPUT_DIR tractor PYTHON)
 else()
   eomc_add_model(TARGET eomc_model_tractor MODEL ../models/tractor.toml OUTPUT_DIR tractor)
 endif()
+eomc_add_model(TARGET eomc_model_shuttle MODEL ../models/shuttle.toml OUTPUT_DIR shuttle)
+eomc_add_model(TARGET eomc_model_tram MODEL ../models/tram.toml OUTPUT_DIR tram)

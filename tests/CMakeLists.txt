@@ -27,13 +27,22 @@ add_executable(eomc_tests
   test_nonlinear_simulation.cpp
   test_section_stress.cpp
   test_fast_paths.cpp
-  test_generated_models.cpp)
+  test_generated_models.cpp
+  output/test_canonical_order.cpp)
 target_link_libraries(eomc_tests PRIVATE eomc_generator eomc_runtime eomc_model_tractor GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(eomc_tests PRIVATE
   EOMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   EOMC_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(eomc_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 add_subdirectory(bench)
+
+# Every model in models/ emits and prints the same bytes in two processes (other working
+# directory, other environment size, another load address of libginac and so another GiNaC
+# hash order).
+add_test(NAME output.SameBytesAcrossRuns
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output/same_bytes_across_runs.sh $<TARGET_FILE:eomc> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/same_bytes_scratch)
+set_tests_properties(output.SameBytesAcrossRuns PROPERTIES TIMEOUT 600)
 
 # Sweeps and studies under MPI (when eomc was built with it): the same bytes on two ranks.
 if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)

@@ -1137,6 +1137,7 @@ int System::rhs(double, const double* x, const double* u, double* dx) const {
 void System::outputs(const double* x, const double* u, double* out) const {
   (void)x;
   (void)u;
+  (void)out;
 }
 
 bool System::set_parameter(std::string_view name, double value) {

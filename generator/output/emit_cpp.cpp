@@ -468,6 +468,7 @@ std::string emit_rhs(const EmitPlan& plan) {
 std::string emit_outputs(const EmitPlan& plan) {
   std::string c;
   c += "void System::outputs(const double* x, const double* u, double* out) const {\n  (void)x;\n  (void)u;\n";
+  if (plan.n_out == 0) c += "  (void)out;\n";  // no outputs (massless coordinates, bonds): clean under -Wextra
   size_t k = 0;
   for (size_t i = 0; i < plan.n_out; ++i) {
     std::string terms;

@@ -3,7 +3,6 @@
 
 #include <cctype>
 #include <cmath>
-#include <sstream>
 
 #include <fmt/format.h>
 

@@ -3,11 +3,11 @@
 
 #include <algorithm>
 #include <functional>
-#include <sstream>
+#include <map>
+#include <string>
 #include <vector>
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include "derive/linear_form.hpp"
 #include "model/model_error.hpp"

@@ -151,7 +151,7 @@ std::shared_ptr<rt::GeneratedModel> compile_and_load(const Derivation& d, const 
   });
 }
 
-std::shared_ptr<rt::NonlinearModel> compile_and_load_nonlinear(Derivation& d, const std::string& model_path, const std::string& model_bytes,
+std::shared_ptr<rt::NonlinearModel> compile_and_load_nonlinear(const Derivation& d, const std::string& model_path, const std::string& model_bytes,
                                                                std::ostream& log) {
   const std::string& name = d.model->name;
   Loaded l = compile_files(emit_nonlinear_model(d, model_path, model_bytes), name, "eomc_create_nonlinear_" + name, model_path, log);

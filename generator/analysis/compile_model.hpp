@@ -22,8 +22,7 @@ namespace eomc {
 std::shared_ptr<rt::GeneratedModel> compile_and_load(const Derivation& d, const std::string& model_path,
                                                      const std::string& model_bytes, std::ostream& log);
 // The same for a model with gravity or force laws: its NonlinearSystem (emit_force_laws.hpp).
-// `d` is left as it was.
-std::shared_ptr<rt::NonlinearModel> compile_and_load_nonlinear(Derivation& d, const std::string& model_path, const std::string& model_bytes,
+std::shared_ptr<rt::NonlinearModel> compile_and_load_nonlinear(const Derivation& d, const std::string& model_path, const std::string& model_bytes,
                                                                std::ostream& log);
 
 }  // namespace eomc

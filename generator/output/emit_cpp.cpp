@@ -124,7 +124,7 @@ void validate_emitted_names(const Model& m) {
 }
 
 // The sizes, names and structural sparsity that the header and the source share.
-EmitPlan plan_emission(const Derivation& d, const std::string& banner_path, const std::string& model_bytes) {
+EmitPlan plan_emission(const EmittedSystem& d, const std::string& banner_path, const std::string& model_bytes) {
   const Model& m = *d.model;
   const SymbolTable& s = *d.symbols;
   EmitPlan plan;
@@ -224,7 +224,7 @@ std::string emit_g_positions(const RhsLayout& l) {
 }
 
 // The header: Params with the model's defaults, the System class and the names it reports.
-std::string emit_header(const EmitPlan& plan, const Derivation& d) {
+std::string emit_header(const EmitPlan& plan, const EmittedSystem& d) {
   const Model& m = *d.model;
   const SymbolTable& s = *d.symbols;
   std::string h = plan.banner;
@@ -286,7 +286,7 @@ struct SetupTables {
   int max_depth = 1;
 };
 
-SetupTables setup_tables(const Derivation& d) {
+SetupTables setup_tables(const EmittedSystem& d) {
   const Model& m = *d.model;
   const SymbolTable& s = *d.symbols;
   const SourceLoc loc{m.file, 0, 0};
@@ -364,7 +364,7 @@ std::string emit_tables(const EmitPlan& plan, const SetupTables& tables) {
 
 // update(): the parameters into v, the setup programs into the matrices, condensation, G and
 // the interaction-force matrix, kept as the structural nonzeros that rhs() and outputs() use.
-std::string emit_update(const EmitPlan& plan, const Derivation& d) {
+std::string emit_update(const EmitPlan& plan, const EmittedSystem& d) {
   const Model& m = *d.model;
   const LinearSystem& L = d.lagrange;
   const size_t nv = m.parameters.size() + m.derived.size();
@@ -486,7 +486,13 @@ std::string emit_set_parameter(const Model& m) {
 
 }  // namespace
 
+EmittedSystem linear_system_of(const Derivation& d) { return {d.model.get(), d.symbols.get(), d.lagrange, d.newton, d.solved}; }
+
 std::vector<EmittedFile> emit_model(const Derivation& d, const std::string& banner_path, const std::string& model_bytes) {
+  return emit_model(linear_system_of(d), banner_path, model_bytes);
+}
+
+std::vector<EmittedFile> emit_model(const EmittedSystem& d, const std::string& banner_path, const std::string& model_bytes) {
   const Model& m = *d.model;
   validate_emitted_names(m);
   const EmitPlan plan = plan_emission(d, banner_path, model_bytes);

@@ -20,6 +20,19 @@ struct EmittedFile {
 // identifier is validated; a name that is not a plain C++ identifier is a ModelError.
 std::vector<EmittedFile> emit_model(const Derivation& d, const std::string& banner_path, const std::string& model_bytes);
 
+// The system a solver is emitted for: the derivation's own (a linear model, or a nonlinear one
+// linearized about its equilibrium), or the routes' own system of a model with force laws, whose
+// inputs go on past [y; y'; F] with the weight and the tensions (emit_force_laws).
+struct EmittedSystem {
+  const Model* model;
+  const SymbolTable* symbols;
+  const LinearSystem& lagrange;
+  const NewtonEulerResult& newton;
+  const SolvedSystem& solved;
+};
+EmittedSystem linear_system_of(const Derivation& d);
+std::vector<EmittedFile> emit_model(const EmittedSystem& d, const std::string& banner_path, const std::string& model_bytes);
+
 // Writes files into `dir` (created if needed) through temporaries and renames, skipping files
 // whose content is unchanged (so that build systems see no change). Returns how many changed.
 int write_if_changed(const std::string& dir, const std::vector<EmittedFile>& files);

@@ -42,38 +42,16 @@ std::string matrix(const char* target, const rt::MatrixProgram& m) {
   return out;
 }
 
-// Swaps the derivation's linear systems for the routes' own while it lives (emit_model reads
-// the former), back again however the emission ends.
-class RoutesSystemView {
- public:
-  explicit RoutesSystemView(Derivation& d) : d_(d), solved_(unfolded_solution(d)) { swap(); }
-  ~RoutesSystemView() { swap(); }
-  RoutesSystemView(const RoutesSystemView&) = delete;
-  RoutesSystemView& operator=(const RoutesSystemView&) = delete;
-
- private:
-  static SolvedSystem unfolded_solution(const Derivation& d) {
-    return solve_accelerations(d.nonlinear->lagrange, *d.model, d.symbols->parameter_values());
-  }
-  void swap() {
-    std::swap(d_.lagrange, d_.nonlinear->lagrange);
-    std::swap(d_.newton, d_.nonlinear->newton);
-    std::swap(d_.solved, solved_);
-  }
-  Derivation& d_;
-  SolvedSystem solved_;
-};
-
 }  // namespace
 
-std::vector<EmittedFile> emit_nonlinear_model(Derivation& d, const std::string& banner_path, const std::string& model_bytes) {
+std::vector<EmittedFile> emit_nonlinear_model(const Derivation& d, const std::string& banner_path, const std::string& model_bytes) {
   if (!d.nonlinear) internal_bug("emit_nonlinear_model on a linear model");
   const rt::NonlinearProgram np = compile_nonlinear_program(d);
-  std::vector<EmittedFile> files;
-  {
-    RoutesSystemView view(d);
-    files = emit_model(d, banner_path, model_bytes);
-  }
+  // The routes' own system (weight and tensions as load columns), solved without the fold into
+  // the equilibrium's tangents.
+  const SolvedSystem routes_solved = solve_accelerations(d.nonlinear->lagrange, *d.model, d.symbols->parameter_values());
+  std::vector<EmittedFile> files = emit_model(EmittedSystem{d.model.get(), d.symbols.get(), d.nonlinear->lagrange, d.nonlinear->newton, routes_solved},
+                                              banner_path, model_bytes);
   const std::string& ns = d.model->name;
   std::string& h = files[0].text;
   std::string& c = files[1].text;

@@ -11,7 +11,7 @@ namespace eomc {
 
 // The header and source of System (the linear part: the routes' own system, inputs
 // [y; y'; F; gravity; tensions]) and NonlinearSystem (System closed by the laws, an
-// rt::NonlinearModel; factory eomc_create_nonlinear_<model>). `d` is restored before returning.
-std::vector<EmittedFile> emit_nonlinear_model(Derivation& d, const std::string& banner_path, const std::string& model_bytes);
+// rt::NonlinearModel; factory eomc_create_nonlinear_<model>).
+std::vector<EmittedFile> emit_nonlinear_model(const Derivation& d, const std::string& banner_path, const std::string& model_bytes);
 
 }  // namespace eomc

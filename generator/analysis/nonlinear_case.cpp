@@ -38,13 +38,13 @@ CaseRun run_nonlinear_case(const SimulateRequest& req, const Scenario& sc, const
                                  "rkg, rk4, dopri5 or cvode (BDF, for stiff runs), or give the case linearized = true",
                                  c.name),
                      req.method.empty() ? exit_model_error : exit_usage);
-  if (!rt::parse_nonlinear_method(ci.method, o.method)) internal_bug("method '" + ci.method + "' not parsed");
+  if (!rt::parse_method(ci.method, o.method)) internal_bug("method '" + ci.method + "' not parsed");
   o.h = ci.h;
   o.output_interval = o.h * sc.output_every;
   o.rtol = ci.rtol;
   o.atol = ci.atol;
 
-  const bool fixed = o.method == rt::NonlinearMethod::rkg || o.method == rt::NonlinearMethod::rk4;
+  const bool fixed = o.method == rt::Method::rkg || o.method == rt::Method::rk4;
   // The samples (state, inputs, outputs) and the every-step trace the runtime keeps, bounded
   // before the run allocates them.
   const double steps = fixed ? std::ceil(sc.duration / o.h) : 0;
@@ -55,8 +55,8 @@ CaseRun run_nonlinear_case(const SimulateRequest& req, const Scenario& sc, const
   CaseRun run;
   run.name = c.name;
   run.nonlinear = true;
-  run.method = fixed ? fmt::format("{} at h = {} s (nonlinear)", rt::nonlinear_method_name(o.method), o.h)
-                     : fmt::format("{} at rtol = {:g}, atol = {:g} (nonlinear)", rt::nonlinear_method_name(o.method), o.rtol, o.atol);
+  run.method = fixed ? fmt::format("{} at h = {} s (nonlinear)", rt::method_name(o.method), o.h)
+                     : fmt::format("{} at rtol = {:g}, atol = {:g} (nonlinear)", rt::method_name(o.method), o.rtol, o.atol);
   if (compiled) run.method += ", emitted solver";
   rt::NonlinearResult r = rt::simulate_nonlinear(model, p, o);
   if (r.status != rt::NonlinearStatus::ok)

@@ -62,8 +62,7 @@ void require_run_fits(const Scenario& sc, const ScenarioCase& c, double samples,
 CaseIntegration case_integration(const SimulateRequest& req, const Scenario& sc, const ScenarioCase& c) {
   CaseIntegration ci;
   ci.method = !req.method.empty() ? req.method : c.method ? *c.method : sc.method;
-  static const char* known[] = {"rkg", "rk4", "dopri5", "exponential", "cvode"};
-  if (std::find(std::begin(known), std::end(known), ci.method) == std::end(known)) {
+  if (rt::Method parsed; !rt::parse_method(ci.method, parsed)) {
     const std::string why = fmt::format("unknown method '{}' (rkg, rk4, dopri5, cvode, exponential)", ci.method);
     if (!req.method.empty()) throw usage_error("--method", why);
     throw ModelError(c.method ? c.loc : sc.loc, why);

@@ -19,7 +19,7 @@ NonlinearRun::NonlinearRun(const NonlinearModel& model_, const NonlinearProblem&
       n(model_.n_states()),
       m(model_.n_inputs()),
       n_events(model_.n_events()) {
-  const bool fixed = options.method == NonlinearMethod::rkg || options.method == NonlinearMethod::rk4;
+  const bool fixed = options.method == Method::rkg || options.method == Method::rk4;
   dt_out_ = options.output_interval > 0 ? options.output_interval : options.h;
   if (fixed) dt_out_ = 0;  // the fixed-step loop samples every n-th step itself
   const double span = problem.t1 - problem.t0;
@@ -27,20 +27,22 @@ NonlinearRun::NonlinearRun(const NonlinearModel& model_, const NonlinearProblem&
 }
 
 bool NonlinearRun::valid() {
-  const char* method = nonlinear_method_name(options.method);
+  const char* method = method_name(options.method);
   auto bad = [&](const std::string& why) {
     result.status = NonlinearStatus::invalid_problem;
     result.message = fmt::format("{}: {}", method, why);
     result.t_stop = problem.t0;
     return false;
   };
+  if (options.method == Method::exponential)
+    return bad("the exponential method integrates linear models; a nonlinear run takes rkg, rk4, dopri5 or cvode");
   if (problem.x0.size() != n)
     return bad(fmt::format("the initial state has {} entries, the model {} has {} states", problem.x0.size(),
                            model.model_name(), n));
   if (!problem.x0.allFinite()) return bad(fmt::format("the initial state is not finite: {}", non_finite_entry(problem.x0)));
   if (!(std::isfinite(problem.t0) && std::isfinite(problem.t1) && problem.t1 > problem.t0))
     return bad(fmt::format("the time span [{}, {}] s is empty or not finite", problem.t0, problem.t1));
-  const bool fixed = options.method == NonlinearMethod::rkg || options.method == NonlinearMethod::rk4;
+  const bool fixed = options.method == Method::rkg || options.method == Method::rk4;
   const double span = problem.t1 - problem.t0;
   if (!(options.h > 0 && std::isfinite(options.h)))
     return bad(fmt::format("the step h = {} s must be positive and finite", options.h));
@@ -191,8 +193,8 @@ void NonlinearRun::report_progress(double t) {
   options.progress(std::clamp((t - problem.t0) / (problem.t1 - problem.t0), 0.0, 1.0));
 }
 
-std::string stopped_message(NonlinearMethod method, double t, const std::string& cause) {
-  return fmt::format("{} stopped at t = {:.9g} s: {}", nonlinear_method_name(method), t, cause);
+std::string stopped_message(Method method, double t, const std::string& cause) {
+  return fmt::format("{} stopped at t = {:.9g} s: {}", method_name(method), t, cause);
 }
 
 }  // namespace eomc::rt::detail

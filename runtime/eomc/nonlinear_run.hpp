@@ -65,6 +65,6 @@ class NonlinearRun {
 };
 
 // "<method> stopped at t = ... s: <cause>" in the runtime's diagnosis style.
-std::string stopped_message(NonlinearMethod method, double t, const std::string& cause);
+std::string stopped_message(Method method, double t, const std::string& cause);
 
 }  // namespace eomc::rt::detail

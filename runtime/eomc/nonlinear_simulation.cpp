@@ -16,24 +16,6 @@
 
 namespace eomc::rt {
 
-const char* nonlinear_method_name(NonlinearMethod m) {
-  switch (m) {
-    case NonlinearMethod::rkg: return "rkg";
-    case NonlinearMethod::rk4: return "rk4";
-    case NonlinearMethod::dopri5: return "dopri5";
-    case NonlinearMethod::cvode: return "cvode";
-  }
-  return "?";
-}
-
-bool parse_nonlinear_method(const std::string& name, NonlinearMethod& out) {
-  for (NonlinearMethod m : {NonlinearMethod::rkg, NonlinearMethod::rk4, NonlinearMethod::dopri5, NonlinearMethod::cvode})
-    if (name == nonlinear_method_name(m)) {
-      out = m;
-      return true;
-    }
-  return false;
-}
 
 const char* nonlinear_status_name(NonlinearStatus s) {
   switch (s) {
@@ -268,7 +250,7 @@ std::string fixed_step_blow_up(NonlinearRun& run, double t, const Eigen::VectorX
   out += fmt::format("; the Jacobian at the last finite state has the largest eigenvalue magnitude {:.6g} 1/s", s.max_eigenvalue_magnitude);
   if (o.h > s.h_max)
     return out + fmt::format("; {} needs h < {:.6g} s there (given {:.6g} s); use a smaller step, dopri5 or cvode",
-                             nonlinear_method_name(o.method), s.h_max, o.h);
+                             method_name(o.method), s.h_max, o.h);
   if (s.system_unstable) return out + " and an eigenvalue with a positive real part (the model is locally unstable there)";
   return out;
 }
@@ -309,7 +291,7 @@ void run_fixed_step(NonlinearRun& run) {
     // The grid t0 + k h without drift; the last step ends on t1.
     const double t_prev = t, t_target = k == n_steps ? p.t1 : p.t0 + static_cast<double>(k) * o.h;
     x_prev = x;
-    const StepStatus st = o.method == NonlinearMethod::rkg ? rkg.step(f, t, x, t_target - t_prev)
+    const StepStatus st = o.method == Method::rkg ? rkg.step(f, t, x, t_target - t_prev)
                                                            : rk4.step(f, t, x, t_target - t_prev);
     t = t_target;
     // Failures are reported at the last good point, t_prev.
@@ -341,7 +323,7 @@ void run_fixed_step(NonlinearRun& run) {
             fmt::format("{} is unstable at this step: state {} ('{}') grew to {:.6g}, {:.3g} times the scale of the initial state and "
                         "the inputs ({:.3g}); the tangent (Jacobian) at t = {:.6g} s has the eigenvalue {:.6g}{:+.6g}i 1/s, which "
                         "needs h < {:.6g} s (given {:.6g} s); use a smaller step, dopri5 or cvode",
-                        nonlinear_method_name(o.method), big, run.model.state_name(static_cast<int>(big)), x[big], size / scale,
+                        method_name(o.method), big, run.model.state_name(static_cast<int>(big)), x[big], size / scale,
                         scale, worst_t, worst.limiting_eigenvalue.real(), worst.limiting_eigenvalue.imag(), worst.h_max, o.h));
       while (watch < size) watch *= 10;
     }
@@ -363,10 +345,11 @@ NonlinearResult simulate_nonlinear(const NonlinearModel& model, const NonlinearP
   run.sample(problem.t0, problem.x0);
   run.step_point(problem.t0, problem.x0);
   switch (options.method) {
-    case NonlinearMethod::dopri5: run_dopri5(run); break;
-    case NonlinearMethod::rkg:
-    case NonlinearMethod::rk4: run_fixed_step(run); break;
-    case NonlinearMethod::cvode: detail::run_cvode(run); break;
+    case Method::dopri5: run_dopri5(run); break;
+    case Method::rkg:
+    case Method::rk4: run_fixed_step(run); break;
+    case Method::cvode: detail::run_cvode(run); break;
+    case Method::exponential: break;  // refused by valid()
   }
   return result;
 }

@@ -20,10 +20,6 @@
 
 namespace eomc::rt {
 
-enum class NonlinearMethod { rkg, rk4, dopri5, cvode };
-const char* nonlinear_method_name(NonlinearMethod m);
-bool parse_nonlinear_method(const std::string& name, NonlinearMethod& out);
-
 struct NonlinearProblem {
   InputFunction inputs;             // u(t), size model.n_inputs(); empty: u = 0
   std::vector<double> breakpoints;  // times where u kinks: dopri5 and CVODE restart there
@@ -32,7 +28,7 @@ struct NonlinearProblem {
 };
 
 struct NonlinearOptions {
-  NonlinearMethod method = NonlinearMethod::dopri5;
+  Method method = Method::dopri5;
   double h = 1e-3;               // fixed step (rkg, rk4); first step tried by dopri5; cvode
                                  // chooses its own. Positive and finite for every method (it is
                                  // the output spacing when output_interval is 0); a fixed-step

@@ -19,12 +19,13 @@ const char* method_name(Method m) {
     case Method::rk4: return "rk4";
     case Method::dopri5: return "dopri5";
     case Method::exponential: return "exponential";
+    case Method::cvode: return "cvode";
   }
   return "?";
 }
 
 bool parse_method(const std::string& name, Method& out) {
-  for (Method m : {Method::rkg, Method::rk4, Method::dopri5, Method::exponential})
+  for (Method m : {Method::rkg, Method::rk4, Method::dopri5, Method::exponential, Method::cvode})
     if (name == method_name(m)) {
       out = m;
       return true;
@@ -68,6 +69,7 @@ namespace {
 // step, the tolerances and the run's size against max_run_steps and max_stored_words.
 std::string problem_error(const SimulationProblem& p, const SimulationOptions& o) {
   const Eigen::Index n = p.A.rows(), m = p.B.cols();
+  if (o.method == Method::cvode) return "cvode integrates nonlinear models (simulate_nonlinear); a linear run takes rkg, rk4, dopri5 or exponential";
   if (p.A.cols() != n || p.B.rows() != n)
     return fmt::format("A is {}x{} and B {}x{}: A must be square and B have its rows", n, p.A.cols(), p.B.rows(), m);
   if (p.x0.size() != n) return fmt::format("the initial state has {} entries, the model {} states", p.x0.size(), n);

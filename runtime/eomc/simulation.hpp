@@ -13,7 +13,10 @@
 
 namespace eomc::rt {
 
-enum class Method { rkg, rk4, dopri5, exponential };
+// The integrators, linear and nonlinear alike: rkg, rk4 (fixed step), dopri5 (adaptive),
+// exponential (exact for x' = A x + B u: linear runs only), cvode (BDF: nonlinear runs only).
+enum class Method { rkg, rk4, dopri5, exponential, cvode };
+inline bool is_fixed_step(Method m) { return m == Method::rkg || m == Method::rk4; }
 const char* method_name(Method m);
 bool parse_method(const std::string& name, Method& out);
 

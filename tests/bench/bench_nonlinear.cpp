@@ -10,9 +10,9 @@
 
 namespace {
 
-using eomc::rt::NonlinearMethod;
+using eomc::rt::Method;
 
-void stiff_run(benchmark::State& state, NonlinearMethod method) {
+void stiff_run(benchmark::State& state, Method method) {
   eomc::testing::QuarterCarParameters p;
   p.kt *= 1e4;
   p.ct = 1e6;
@@ -43,8 +43,8 @@ void stiff_run(benchmark::State& state, NonlinearMethod method) {
   state.counters["steps"] = static_cast<double>(steps);
 }
 
-void BM_StiffTyre_Cvode(benchmark::State& s) { stiff_run(s, NonlinearMethod::cvode); }
-void BM_StiffTyre_Dopri5(benchmark::State& s) { stiff_run(s, NonlinearMethod::dopri5); }
+void BM_StiffTyre_Cvode(benchmark::State& s) { stiff_run(s, Method::cvode); }
+void BM_StiffTyre_Dopri5(benchmark::State& s) { stiff_run(s, Method::dopri5); }
 BENCHMARK(BM_StiffTyre_Cvode)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StiffTyre_Dopri5)->Unit(benchmark::kMillisecond);
 

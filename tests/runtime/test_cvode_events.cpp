@@ -18,7 +18,7 @@
 
 namespace {
 
-using eomc::rt::NonlinearMethod;
+using eomc::rt::Method;
 using eomc::rt::NonlinearOptions;
 using eomc::rt::NonlinearProblem;
 using eomc::rt::NonlinearResult;
@@ -103,7 +103,7 @@ struct ContactPhase {
   double rate(double t) const { return bump_height * W * std::cos(W * t) - state(t)[3]; }
 };
 
-NonlinearOptions options(NonlinearMethod m, double rtol, double atol) {
+NonlinearOptions options(Method m, double rtol, double atol) {
   NonlinearOptions o;
   o.method = m;
   o.rtol = rtol;
@@ -120,9 +120,9 @@ TEST(CvodeEvents, ReleaseOverTheBumpIsLocatedAtTheClosedForm) {
   EXPECT_GT(t_release, 0.05);
   EXPECT_LT(t_release, 0.06);
   ASSERT_GT(rate, 1.0);
-  for (const auto& [method, rtol, dz] : {std::tuple{NonlinearMethod::dopri5, 1e-10, 1e-9}, std::tuple{NonlinearMethod::cvode, 1e-10, 3e-8},
-                                         std::tuple{NonlinearMethod::cvode, 1e-9, 3e-7}}) {
-    const char* name = eomc::rt::nonlinear_method_name(method);
+  for (const auto& [method, rtol, dz] : {std::tuple{Method::dopri5, 1e-10, 1e-9}, std::tuple{Method::cvode, 1e-10, 3e-8},
+                                         std::tuple{Method::cvode, 1e-9, 3e-7}}) {
+    const char* name = eomc::rt::method_name(method);
     const NonlinearResult r = simulate_nonlinear(car, bump(car), options(method, rtol, rtol * 1e-3));
     ASSERT_EQ(r.status, NonlinearStatus::ok) << name << ": " << r.message;
     ASSERT_GE(r.events.size(), 2u) << name;  // released, lands again
@@ -158,13 +158,13 @@ TEST(CvodeEvents, RootDirectionDecidesTheSideWhenGIsZero) {
       g[1] = g[0];
     }
   } car(issue_car());
-  for (NonlinearMethod m : {NonlinearMethod::dopri5, NonlinearMethod::cvode}) {
+  for (Method m : {Method::dopri5, Method::cvode}) {
     const NonlinearResult r = simulate_nonlinear(car, bump(car), options(m, 1e-9, 1e-12));
     ASSERT_EQ(r.status, NonlinearStatus::ok) << r.message;
     ASSERT_GE(r.events.size(), 4u);
     ASSERT_EQ(r.events.size() % 2, 0u);
     for (size_t k = 0; k < r.events.size(); k += 2) {
-      EXPECT_TRUE(r.events[k].located && r.events[k + 1].located) << eomc::rt::nonlinear_method_name(m) << " " << k;
+      EXPECT_TRUE(r.events[k].located && r.events[k + 1].located) << eomc::rt::method_name(m) << " " << k;
       EXPECT_EQ(r.events[k].t, r.events[k + 1].t);
       EXPECT_EQ(r.events[k].rising, k % 4 == 2);  // release, landing, release, ...
     }

@@ -14,7 +14,7 @@
 
 namespace {
 
-using eomc::rt::NonlinearMethod;
+using eomc::rt::Method;
 using eomc::rt::NonlinearOptions;
 using eomc::rt::NonlinearProblem;
 using eomc::rt::NonlinearResult;
@@ -59,7 +59,7 @@ class Oscillator : public eomc::rt::NonlinearModel {
 
 NonlinearOptions cvode(double rtol, double atol, double dt_out) {
   NonlinearOptions o;
-  o.method = NonlinearMethod::cvode;
+  o.method = Method::cvode;
   o.rtol = rtol;
   o.atol = atol;
   o.h = dt_out;

@@ -21,7 +21,7 @@ namespace {
 
 using eomc::rt::ContactEvent;
 using eomc::rt::ForceLaw;
-using eomc::rt::NonlinearMethod;
+using eomc::rt::Method;
 using eomc::rt::NonlinearOptions;
 using eomc::rt::NonlinearProblem;
 using eomc::rt::NonlinearResult;
@@ -39,7 +39,7 @@ struct Expected {
   bool rising;
 };
 
-NonlinearOptions adaptive(NonlinearMethod m, double rtol, double atol) {
+NonlinearOptions adaptive(Method m, double rtol, double atol) {
   NonlinearOptions o;
   o.method = m;
   o.rtol = rtol;
@@ -73,9 +73,9 @@ double check_events(const NonlinearResult& r, const std::vector<Expected>& want,
 // times its local tolerance (a few 1e-9 m, as in test_nonlinear_simulation's quarter car). The
 // crossing rates |g'| here are 0.2 to 1 m/s (m/s^2 for the rate function: 0.2 and more).
 constexpr double rtol = 1e-10, atol = 1e-12;
-double time_tolerance(NonlinearMethod m) { return m == NonlinearMethod::dopri5 ? 2e-9 : 1e-7; }
+double time_tolerance(Method m) { return m == Method::dopri5 ? 2e-9 : 1e-7; }
 
-class LawEvents : public ::testing::TestWithParam<NonlinearMethod> {};
+class LawEvents : public ::testing::TestWithParam<Method> {};
 
 // A mass dropped from h onto a contact spring (g = -x, in contact for x <= 0), undamped:
 // free fall lands at t1 = sqrt(2 h / g); on the spring x = -d + R cos(w tau - phi) (d = m g / k,
@@ -105,7 +105,7 @@ TEST_P(LawEvents, ContactDropEngagesAndReleases) {
   p.t1 = cf.events().back().t + 0.01;
   const NonlinearResult r = simulate_nonlinear(model, p, adaptive(GetParam(), rtol, atol));
   const double worst = check_events(r, cf.events(), time_tolerance(GetParam()), "contact drop");
-  std::printf("%s contact: worst event time error %.3g s\n", eomc::rt::nonlinear_method_name(GetParam()), worst);
+  std::printf("%s contact: worst event time error %.3g s\n", eomc::rt::method_name(GetParam()), worst);
   EXPECT_EQ(r.restarts, static_cast<long>(r.events.size()));
 }
 
@@ -206,8 +206,8 @@ TEST_P(LawEvents, AsymmetricDampingSwitchesAtEachTurningPoint) {
   EXPECT_LE(r.events[0].t, 1e-12);
 }
 
-INSTANTIATE_TEST_SUITE_P(Integrators, LawEvents, ::testing::Values(NonlinearMethod::dopri5, NonlinearMethod::cvode),
-                         [](const auto& info) { return std::string(eomc::rt::nonlinear_method_name(info.param)); });
+INSTANTIATE_TEST_SUITE_P(Integrators, LawEvents, ::testing::Values(Method::dopri5, Method::cvode),
+                         [](const auto& info) { return std::string(eomc::rt::method_name(info.param)); });
 
 // x' = 1 from x(0) = 0 (x = t to rounding: dopri5's weights sum to 1, BDF is exact on a line),
 // with switching functions s_k (x - c_k): each root is at t = c_k exactly, and for c_k a
@@ -249,7 +249,7 @@ class Clock : public eomc::rt::NonlinearModel {
 // rounding errors. So 1e-12 s for both.
 constexpr double clock_tol = 1e-12;
 
-class ClockEvents : public ::testing::TestWithParam<NonlinearMethod> {};
+class ClockEvents : public ::testing::TestWithParam<Method> {};
 
 TEST_P(ClockEvents, ZeroAtTheRootInBothDirections) {
   // A release (falling, + to -: g = 0 is still "contact" by its sign) and a touch-down (rising,
@@ -303,7 +303,7 @@ TEST_P(ClockEvents, StartOnTheSurfaceMovingAway) {
   check_events(r, {{1, 0.0, false}}, clock_tol, "start on the surface");
 }
 
-INSTANTIATE_TEST_SUITE_P(Integrators, ClockEvents, ::testing::Values(NonlinearMethod::dopri5, NonlinearMethod::cvode),
-                         [](const auto& info) { return std::string(eomc::rt::nonlinear_method_name(info.param)); });
+INSTANTIATE_TEST_SUITE_P(Integrators, ClockEvents, ::testing::Values(Method::dopri5, Method::cvode),
+                         [](const auto& info) { return std::string(eomc::rt::method_name(info.param)); });
 
 }  // namespace

@@ -18,7 +18,7 @@
 namespace {
 
 using eomc::rt::ContactEvent;
-using eomc::rt::NonlinearMethod;
+using eomc::rt::Method;
 using eomc::rt::NonlinearOptions;
 using eomc::rt::NonlinearProblem;
 using eomc::rt::NonlinearResult;
@@ -152,7 +152,7 @@ NonlinearProblem drop_problem(const LiftOffQuarterCar& car) {
   return p;
 }
 
-NonlinearOptions adaptive(NonlinearMethod method, double rtol, double atol, double dt_out = 1e-3) {
+NonlinearOptions adaptive(Method method, double rtol, double atol, double dt_out = 1e-3) {
   NonlinearOptions o;
   o.method = method;
   o.rtol = rtol;
@@ -192,7 +192,7 @@ TEST(NonlinearQuarterCar, ClosedFormHopsSeveralTimes) {
 TEST(NonlinearQuarterCar, Dopri5LocatesContactEventsOfTheClosedForm) {
   LiftOffQuarterCar car;
   ClosedFormQuarterCar cf(car.parameters(), -drop, car.static_equilibrium(), t_end);
-  NonlinearResult r = simulate_nonlinear(car, drop_problem(car), adaptive(NonlinearMethod::dopri5, 1e-12, 1e-14));
+  NonlinearResult r = simulate_nonlinear(car, drop_problem(car), adaptive(Method::dopri5, 1e-12, 1e-14));
   ASSERT_EQ(r.status, NonlinearStatus::ok) << r.message;
   ASSERT_EQ(r.events.size(), cf.events().size());
   for (size_t k = 0; k < r.events.size(); ++k) {
@@ -240,7 +240,7 @@ TEST(NonlinearQuarterCar, Dopri5LocatesContactEventsOfTheClosedForm) {
 TEST(NonlinearQuarterCar, CvodeLocatesContactEventsOfTheClosedForm) {
   LiftOffQuarterCar car;
   ClosedFormQuarterCar cf(car.parameters(), -drop, car.static_equilibrium(), t_end);
-  NonlinearResult r = simulate_nonlinear(car, drop_problem(car), adaptive(NonlinearMethod::cvode, 1e-10, 1e-12));
+  NonlinearResult r = simulate_nonlinear(car, drop_problem(car), adaptive(Method::cvode, 1e-10, 1e-12));
   ASSERT_EQ(r.status, NonlinearStatus::ok) << r.message;
   // BDF's global error is a few hundred times its local tolerance here: asserted as 3e-8 m on
   // the displacements (measured 1.2e-8 m). A root moves by the displacement error over the
@@ -272,7 +272,7 @@ TEST(NonlinearQuarterCar, CvodeLocatesContactEventsOfTheClosedForm) {
 
 // The fixed-step methods step across the kinks: each crossing is reported in the step that
 // contains the closed form's contact time, with the step's end as t.
-class FixedStepCrossings : public ::testing::TestWithParam<NonlinearMethod> {};
+class FixedStepCrossings : public ::testing::TestWithParam<Method> {};
 
 TEST_P(FixedStepCrossings, ReportTheStepContainingTheContact) {
   LiftOffQuarterCar car;
@@ -303,21 +303,21 @@ TEST_P(FixedStepCrossings, ReportTheStepContainingTheContact) {
     EXPECT_NEAR(e.t_estimate, want, 0.1 * o.h) << "event " << k;
   }
   std::printf("%s: worst linear estimate error %.3g s, closed form outside the bracket by %.3g s\n",
-              eomc::rt::nonlinear_method_name(GetParam()), worst_estimate, worst_outside);
+              eomc::rt::method_name(GetParam()), worst_estimate, worst_outside);
   EXPECT_EQ(r.accepted_steps, 500);
   EXPECT_EQ(r.steps.size(), 501u);
   EXPECT_EQ(r.samples.size(), 101u);  // every 5th step and t0
 }
 
-INSTANTIATE_TEST_SUITE_P(Methods, FixedStepCrossings, ::testing::Values(NonlinearMethod::rk4, NonlinearMethod::rkg),
-                         [](const auto& info) { return std::string(eomc::rt::nonlinear_method_name(info.param)); });
+INSTANTIATE_TEST_SUITE_P(Methods, FixedStepCrossings, ::testing::Values(Method::rk4, Method::rkg),
+                         [](const auto& info) { return std::string(eomc::rt::method_name(info.param)); });
 
 TEST(NonlinearBumpStop, Dopri5ConservesEnergyOverManyImpacts) {
   BumpStopOscillator osc;
   NonlinearProblem p;
   p.x0 = Eigen::Vector2d(0, 1.0);  // 1 m/s through the centre: amplitude beyond the 10 mm gap
   p.t1 = 40;
-  NonlinearResult r = simulate_nonlinear(osc, p, adaptive(NonlinearMethod::dopri5, 1e-10, 1e-12, 0.01));
+  NonlinearResult r = simulate_nonlinear(osc, p, adaptive(Method::dopri5, 1e-10, 1e-12, 0.01));
   ASSERT_EQ(r.status, NonlinearStatus::ok) << r.message;
   // Period: the flight across the gap and back plus two half cycles on the stiff stops (about
   // 0.06 s each): some 480 impacts in 40 s, each a pair of events (touch, leave).
@@ -353,7 +353,7 @@ class TwinTyreCar : public LiftOffQuarterCar {
 
 TEST(NonlinearEvents, SimultaneousRootsAreRecordedTogether) {
   TwinTyreCar car;
-  for (NonlinearMethod m : {NonlinearMethod::dopri5, NonlinearMethod::cvode}) {
+  for (Method m : {Method::dopri5, Method::cvode}) {
     NonlinearResult r = simulate_nonlinear(car, drop_problem(car), adaptive(m, 1e-10, 1e-12));
     ASSERT_EQ(r.status, NonlinearStatus::ok) << r.message;
     ASSERT_GE(r.events.size(), 12u);
@@ -375,7 +375,7 @@ TEST(NonlinearEvents, StartOnTheSurface) {
   NonlinearProblem p;
   p.t1 = 0.05;
   p.x0 = Eigen::Vector2d(osc.c, 0.5);
-  NonlinearResult in = simulate_nonlinear(osc, p, adaptive(NonlinearMethod::dopri5, 1e-10, 1e-12));
+  NonlinearResult in = simulate_nonlinear(osc, p, adaptive(Method::dopri5, 1e-10, 1e-12));
   ASSERT_EQ(in.status, NonlinearStatus::ok) << in.message;
   // Half a cycle on the stop (pi / sqrt((k0 + kb) / m) = 0.0625 s) is longer than the run.
   EXPECT_TRUE(in.events.empty());
@@ -385,7 +385,7 @@ TEST(NonlinearEvents, StartOnTheSurface) {
   EXPECT_EQ(in.loss_intervals[0].t_begin, 0.0);
   EXPECT_EQ(in.loss_intervals[0].t_end, p.t1);
   p.x0 = Eigen::Vector2d(osc.c, -0.5);
-  NonlinearResult out = simulate_nonlinear(osc, p, adaptive(NonlinearMethod::dopri5, 1e-10, 1e-12));
+  NonlinearResult out = simulate_nonlinear(osc, p, adaptive(Method::dopri5, 1e-10, 1e-12));
   ASSERT_EQ(out.status, NonlinearStatus::ok) << out.message;
   ASSERT_GE(out.events.size(), 1u);
   EXPECT_EQ(out.events[0].event, 0);
@@ -447,10 +447,10 @@ TEST(NonlinearQuarterCar, CvodeAgreesWithDopri5AndRk4) {
   p.cs = 400;
   LiftOffQuarterCar car(p);
   const NonlinearProblem prob = drop_problem(car);
-  const NonlinearResult ref = simulate_nonlinear(car, prob, adaptive(NonlinearMethod::dopri5, 1e-12, 1e-14, 5e-3));
-  const NonlinearResult cv = simulate_nonlinear(car, prob, adaptive(NonlinearMethod::cvode, 1e-9, 1e-11, 5e-3));
+  const NonlinearResult ref = simulate_nonlinear(car, prob, adaptive(Method::dopri5, 1e-12, 1e-14, 5e-3));
+  const NonlinearResult cv = simulate_nonlinear(car, prob, adaptive(Method::cvode, 1e-9, 1e-11, 5e-3));
   NonlinearOptions o;
-  o.method = NonlinearMethod::rk4;
+  o.method = Method::rk4;
   o.h = 1e-4;
   o.output_interval = 5e-3;
   const NonlinearResult rk = simulate_nonlinear(car, prob, o);
@@ -511,8 +511,8 @@ NonlinearProblem bump_problem(const LiftOffQuarterCar& car) {
 TEST(NonlinearStiffTyre, CvodeTakesFarFewerStepsThanDopri5) {
   LiftOffQuarterCar car(stiff_tyre());
   const NonlinearProblem prob = bump_problem(car);
-  const NonlinearResult dp = simulate_nonlinear(car, prob, adaptive(NonlinearMethod::dopri5, 1e-7, 1e-10, 5e-3));
-  const NonlinearResult cv = simulate_nonlinear(car, prob, adaptive(NonlinearMethod::cvode, 1e-7, 1e-10, 5e-3));
+  const NonlinearResult dp = simulate_nonlinear(car, prob, adaptive(Method::dopri5, 1e-7, 1e-10, 5e-3));
+  const NonlinearResult cv = simulate_nonlinear(car, prob, adaptive(Method::cvode, 1e-7, 1e-10, 5e-3));
   ASSERT_EQ(dp.status, NonlinearStatus::ok) << dp.message;
   ASSERT_EQ(cv.status, NonlinearStatus::ok) << cv.message;
   EXPECT_TRUE(dp.events.empty());
@@ -562,10 +562,10 @@ TEST(NonlinearSimulation, BadProblemAndFailingModelGiveADiagnosis) {
       return t > 0.1 ? -1 : LiftOffQuarterCar::rhs(t, x, u, dx);
     }
   } failing;
-  for (NonlinearMethod m : {NonlinearMethod::rk4, NonlinearMethod::dopri5, NonlinearMethod::cvode}) {
+  for (Method m : {Method::rk4, Method::dopri5, Method::cvode}) {
     NonlinearOptions o = adaptive(m, 1e-8, 1e-10);
     r = simulate_nonlinear(failing, drop_problem(failing), o);
-    EXPECT_EQ(r.status, NonlinearStatus::rhs_failed) << eomc::rt::nonlinear_method_name(m) << ": " << r.message;
+    EXPECT_EQ(r.status, NonlinearStatus::rhs_failed) << eomc::rt::method_name(m) << ": " << r.message;
     EXPECT_NE(r.message.find("right-hand side failed"), std::string::npos) << r.message;
     EXPECT_LE(r.t_stop, 0.1 + 1e-9);
     EXPECT_GE(r.t_stop, 0.09);
@@ -579,17 +579,17 @@ TEST(NonlinearSimulation, CvodeFailuresAndTheStepLimitAreDiagnosed) {
    public:
     int jacobian(double, const double*, const double*, double*) const override { return -1; }
   } no_jacobian;
-  NonlinearResult r = simulate_nonlinear(no_jacobian, drop_problem(no_jacobian), adaptive(NonlinearMethod::cvode, 1e-8, 1e-10));
+  NonlinearResult r = simulate_nonlinear(no_jacobian, drop_problem(no_jacobian), adaptive(Method::cvode, 1e-8, 1e-10));
   EXPECT_EQ(r.status, NonlinearStatus::solver_failed) << r.message;
   EXPECT_NE(r.message.find("cvode stopped at t = "), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("CV_LSETUP_FAIL"), std::string::npos) << r.message;
 
   LiftOffQuarterCar car;
-  for (NonlinearMethod m : {NonlinearMethod::rk4, NonlinearMethod::dopri5, NonlinearMethod::cvode}) {
+  for (Method m : {Method::rk4, Method::dopri5, Method::cvode}) {
     NonlinearOptions o = adaptive(m, 1e-8, 1e-10);
     o.max_steps = 20;
     r = simulate_nonlinear(car, drop_problem(car), o);
-    EXPECT_EQ(r.status, NonlinearStatus::too_many_steps) << eomc::rt::nonlinear_method_name(m);
+    EXPECT_EQ(r.status, NonlinearStatus::too_many_steps) << eomc::rt::method_name(m);
     EXPECT_NE(r.message.find("more than 20 steps"), std::string::npos) << r.message;
     EXPECT_LT(r.t_stop, t_end);
   }

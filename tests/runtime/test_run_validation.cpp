@@ -18,7 +18,7 @@
 
 namespace {
 
-using eomc::rt::NonlinearMethod;
+using eomc::rt::Method;
 using eomc::rt::NonlinearOptions;
 using eomc::rt::NonlinearProblem;
 using eomc::rt::NonlinearResult;
@@ -42,7 +42,7 @@ NonlinearProblem level_road(const LiftOffQuarterCar& car) {
   return p;
 }
 
-NonlinearOptions with(NonlinearMethod m, double h) {
+NonlinearOptions with(Method m, double h) {
   NonlinearOptions o;
   o.method = m;
   o.h = h;
@@ -51,10 +51,10 @@ NonlinearOptions with(NonlinearMethod m, double h) {
 
 TEST(NonlinearValidation, StepMustBePositiveAndFinite) {
   LiftOffQuarterCar car;
-  for (NonlinearMethod m : {NonlinearMethod::rk4, NonlinearMethod::rkg, NonlinearMethod::dopri5, NonlinearMethod::cvode})
+  for (Method m : {Method::rk4, Method::rkg, Method::dopri5, Method::cvode})
     for (double h : {0.0, -1e-3, nan, inf}) {
       const NonlinearResult r = simulate_nonlinear(car, level_road(car), with(m, h));
-      EXPECT_EQ(r.status, NonlinearStatus::invalid_problem) << eomc::rt::nonlinear_method_name(m) << " h = " << h;
+      EXPECT_EQ(r.status, NonlinearStatus::invalid_problem) << eomc::rt::method_name(m) << " h = " << h;
       EXPECT_TRUE(has(r.message, "the step h = ")) << r.message;
       EXPECT_TRUE(r.samples.empty());
     }
@@ -63,7 +63,7 @@ TEST(NonlinearValidation, StepMustBePositiveAndFinite) {
 TEST(NonlinearValidation, TolerancesOfTheAdaptiveMethods) {
   LiftOffQuarterCar car;
   // |x0|_inf is 0.218 m (the static deflections): atol may be at most 1e-3 * max(1, 0.218).
-  for (NonlinearMethod m : {NonlinearMethod::dopri5, NonlinearMethod::cvode}) {
+  for (Method m : {Method::dopri5, Method::cvode}) {
     for (double rtol : {0.0, -1e-8, 0.2, 1e-15, nan, inf}) {
       NonlinearOptions o = with(m, 1e-3);
       o.rtol = rtol;
@@ -89,7 +89,7 @@ TEST(NonlinearValidation, TolerancesOfTheAdaptiveMethods) {
     }
   }
   // The fixed-step methods do not use the tolerances: not checked.
-  NonlinearOptions o = with(NonlinearMethod::rk4, 1e-3);
+  NonlinearOptions o = with(Method::rk4, 1e-3);
   o.rtol = 0;
   o.atol = -1;
   EXPECT_EQ(simulate_nonlinear(car, level_road(car), o).status, NonlinearStatus::ok);
@@ -98,7 +98,7 @@ TEST(NonlinearValidation, TolerancesOfTheAdaptiveMethods) {
 TEST(NonlinearValidation, StepCountAndSamplesAreBoundedBeforeAllocating) {
   LiftOffQuarterCar car;
   // rk4 at 1e-9 s over 1 s: 1e9 steps, above max_run_steps (1e8).
-  NonlinearResult r = simulate_nonlinear(car, level_road(car), with(NonlinearMethod::rk4, 1e-9));
+  NonlinearResult r = simulate_nonlinear(car, level_road(car), with(Method::rk4, 1e-9));
   EXPECT_EQ(r.status, NonlinearStatus::invalid_problem);
   EXPECT_TRUE(has(r.message, "1e+09 steps") && has(r.message, "at most 1e+08 (max_run_steps)")) << r.message;
   EXPECT_TRUE(r.samples.empty());
@@ -106,11 +106,11 @@ TEST(NonlinearValidation, StepCountAndSamplesAreBoundedBeforeAllocating) {
   // rk4 at 1e-7 s over 1 s: 1e7 steps are allowed, but their trace (1e7 (4 + 5) words) and
   // samples (1e7 (4 + 2 + 9) words) are 2.4e8 words: allowed too (2^28 = 2.68e8); at 2e-8 s
   // (5e7 steps) they are 1.2e9 words, 9.6 GB: refused.
-  r = simulate_nonlinear(car, level_road(car), with(NonlinearMethod::rk4, 2e-8));
+  r = simulate_nonlinear(car, level_road(car), with(Method::rk4, 2e-8));
   EXPECT_EQ(r.status, NonlinearStatus::invalid_problem);
   EXPECT_TRUE(has(r.message, "would store 9.6 GB") && has(r.message, "at most 2.15 GB (max_stored_words)")) << r.message;
   // Without the trace, a sample every 1000 steps is small.
-  NonlinearOptions o = with(NonlinearMethod::rk4, 2e-8);
+  NonlinearOptions o = with(Method::rk4, 2e-8);
   o.record_steps = false;
   o.output_interval = 2e-5;
   o.max_steps = 10;  // the run itself would be 5e7 steps: stopped after the checks
@@ -118,7 +118,7 @@ TEST(NonlinearValidation, StepCountAndSamplesAreBoundedBeforeAllocating) {
   EXPECT_EQ(r.status, NonlinearStatus::too_many_steps) << r.message;
   // The adaptive methods: the output grid at h = 1e-12 s over 1 s is 1e12 samples (the
   // --step 1e-12 override that used to grow past 20 GB).
-  for (NonlinearMethod m : {NonlinearMethod::dopri5, NonlinearMethod::cvode}) {
+  for (Method m : {Method::dopri5, Method::cvode}) {
     r = simulate_nonlinear(car, level_road(car), with(m, 1e-12));
     EXPECT_EQ(r.status, NonlinearStatus::invalid_problem);
     EXPECT_TRUE(has(r.message, "1e+12 output samples of 4 states and 2 inputs") && has(r.message, "(max_stored_words)")) << r.message;
@@ -149,10 +149,10 @@ TEST(NonlinearStability, FixedStepBeyondTheLimitAtTheInitialStateIsRefused) {
   const eomc::rt::StabilityLimit lim = eomc::rt::rk4_step_limit(J);
   ASSERT_GT(lim.h_max, 0.03);
   ASSERT_LT(lim.h_max, 0.05);
-  for (NonlinearMethod m : {NonlinearMethod::rk4, NonlinearMethod::rkg}) {
+  for (Method m : {Method::rk4, Method::rkg}) {
     NonlinearResult r = simulate_nonlinear(car, level_road(car), with(m, 0.08));
     EXPECT_EQ(r.status, NonlinearStatus::invalid_problem) << r.message;
-    EXPECT_TRUE(has(r.message, "beyond " + std::string(eomc::rt::nonlinear_method_name(m)) + "'s stability limit at the initial state"))
+    EXPECT_TRUE(has(r.message, "beyond " + std::string(eomc::rt::method_name(m)) + "'s stability limit at the initial state"))
         << r.message;
     EXPECT_TRUE(has(r.message, fmt_limit(lim.h_max))) << r.message;
     // Below the limit it runs, and the equilibrium stays put (to rounding, 1e-12 m).
@@ -173,7 +173,7 @@ TEST(NonlinearStability, GrowthOnAnotherBranchStopsTheRun) {
   p.inputs = [](double, Eigen::VectorXd& u) { u << -0.05, 0.0; };
   p.x0 = car.static_equilibrium();
   p.t1 = 60;
-  for (NonlinearMethod m : {NonlinearMethod::rk4, NonlinearMethod::rkg}) {
+  for (Method m : {Method::rk4, Method::rkg}) {
     const NonlinearResult r = simulate_nonlinear(car, p, with(m, 0.06));
     EXPECT_EQ(r.status, NonlinearStatus::blew_up) << r.message;
     EXPECT_TRUE(has(r.message, "is unstable at this step: state ")) << r.message;
@@ -182,7 +182,7 @@ TEST(NonlinearStability, GrowthOnAnotherBranchStopsTheRun) {
     // Stopped before the state left the double range, with the time in the message.
     EXPECT_TRUE(r.samples.back().x.allFinite());
     EXPECT_TRUE(has(r.message, fmt::format("stopped at t = {:.9g} s", r.t_stop))) << r.message;
-    std::printf("%s: %s\n", eomc::rt::nonlinear_method_name(m), r.message.c_str());
+    std::printf("%s: %s\n", eomc::rt::method_name(m), r.message.c_str());
   }
 }
 
@@ -196,7 +196,7 @@ TEST(NonlinearStability, NonFiniteStateNamesItsColumn) {
       return 0;
     }
   } car;
-  for (NonlinearMethod m : {NonlinearMethod::rk4, NonlinearMethod::dopri5}) {
+  for (Method m : {Method::rk4, Method::dopri5}) {
     NonlinearOptions o = with(m, 1e-3);
     o.max_step = 1e-3;  // dopri5's steps on the equilibrium would grow to 0.1 s and more
     const NonlinearResult r = simulate_nonlinear(car, level_road(car), o);

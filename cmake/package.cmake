@@ -31,5 +31,8 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_STRIP_FILES ON)  # the command without its debug information (the static library keeps its symbols)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libeigen3-dev, libfmt-dev, libsundials-dev, g++")
+if(EOMC_PYTHON)  # the Python module (python/CMakeLists.txt) imports NumPy
+  string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", python3, python3-numpy")
+endif()
 set(CPACK_GENERATOR DEB)
 include(CPack)

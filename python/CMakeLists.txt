@@ -9,3 +9,9 @@ target_compile_definitions(eomc_python PRIVATE EOMC_VERSION="${PROJECT_VERSION}"
 set_target_properties(eomc_python PROPERTIES
   OUTPUT_NAME eomc
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+
+# Installed where Debian's python3 finds it: <prefix>/lib/python3/dist-packages (/usr in the
+# .deb), so that `import eomc` works after `apt install ./eomc_*.deb` with no PYTHONPATH, and
+# with PYTHONPATH=<prefix>/lib/python3/dist-packages after `cmake --install` to a prefix.
+set(EOMC_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING "where the eomc Python module installs, relative to the prefix")
+install(TARGETS eomc_python LIBRARY DESTINATION ${EOMC_PYTHON_INSTALL_DIR})

@@ -76,7 +76,8 @@ add_test(NAME install_consumer
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                  $<TARGET_FILE:tractor_bump> ${eomc_test_python})
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 600 RESOURCE_LOCK eomc_install)
-add_test(NAME deb_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deb_package.sh ${PROJECT_BINARY_DIR} ${PROJECT_VERSION} ${PROJECT_SOURCE_DIR})
+add_test(NAME deb_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deb_package.sh ${PROJECT_BINARY_DIR} ${PROJECT_VERSION} ${PROJECT_SOURCE_DIR}
+                                   ${eomc_test_python})
 set_tests_properties(deb_package PROPERTIES TIMEOUT 300 RESOURCE_LOCK eomc_install)
 
 # The Python modules (build/python: eomc and the tractor's solver) under pytest.

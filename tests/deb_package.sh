@@ -2,7 +2,7 @@
 # CTest: builds the .deb with CPack from this build and checks its file list (the command, the
 # runtime library and headers, the CMake package) and its Depends (GiNaC, CLN, fmt runtime
 # libraries; Eigen, fmt and SUNDIALS -dev packages for consumers).
-# Usage: deb_package.sh BUILD_DIR VERSION SOURCE_DIR
+# Usage: deb_package.sh BUILD_DIR VERSION SOURCE_DIR [PYTHON_EXE]
 set -euo pipefail
 build=$1 version=$2 source=$3
 tmp=$(mktemp -d)
@@ -28,6 +28,21 @@ dpkg-deb -x "$deb" "$tmp/root"
 v=$("$tmp/root/usr/bin/eomc" --version)
 echo "$v"
 grep -q "^eomc $version (GiNaC " <<<"$v" || { echo "FAIL: the packaged eomc --version printed '$v'" >&2; exit 1; }
+
+# With the Python module (PYTHON_EXE given): it ships in usr/lib/python3/dist-packages, where
+# Debian's python3 finds it once installed, stripped, and it imports from the unpacked package.
+if [ -n "${4:-}" ]; then
+  module=$(grep -E '^\./usr/lib/python3/dist-packages/eomc\.cpython-.*\.so$' <<<"$files") ||
+    { echo "FAIL: no eomc module under usr/lib/python3/dist-packages" >&2; exit 1; }
+  for p in python3 python3-numpy; do
+    grep -qE "(^|, )$p( |,|$)" <<<"$depends" || { echo "FAIL: Depends lacks $p" >&2; exit 1; }
+  done
+  size=$(stat -c %s "$tmp/root/$module")
+  [ "$size" -lt 30000000 ] || { echo "FAIL: the packaged module is $size bytes: not stripped" >&2; exit 1; }
+  pv=$(PYTHONPATH="$tmp/root/usr/lib/python3/dist-packages" "$4" -c "import eomc; print(eomc.__version__, eomc.__file__)")
+  echo "python: $pv"
+  grep -q "^$version $tmp/root/usr/lib/python3/dist-packages/eomc" <<<"$pv" || { echo "FAIL: import eomc printed '$pv'" >&2; exit 1; }
+fi
 
 # `simulate --compile` of the packaged command compiles against the packaged runtime headers
 # (<prefix>/include beside <prefix>/bin/eomc), not this source tree's: a compiler wrapper

@@ -15,3 +15,4 @@ set_target_properties(eomc_python PROPERTIES
 # with PYTHONPATH=<prefix>/lib/python3/dist-packages after `cmake --install` to a prefix.
 set(EOMC_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING "where the eomc Python module installs, relative to the prefix")
 install(TARGETS eomc_python LIBRARY DESTINATION ${EOMC_PYTHON_INSTALL_DIR})
+install(FILES eomc.pyi DESTINATION ${EOMC_PYTHON_INSTALL_DIR})

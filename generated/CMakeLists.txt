@@ -1,12 +1,7 @@
 # The emitted solvers of this repository, regenerated at build time from their model files
-<<<<<<< HEAD
-# (cmake/eomc.cmake) into committed snapshots (OUTPUT_DIR): tests/output/test_emit.cpp checks that the
-# committed files are fresh. With EOMC_PYTHON the tractor is also a Python module
-=======
-# (cmake/eomc.cmake) into committed snapshots (OUTPUT_DIR): tests/test_emit.cpp (the tractor) and
+# (cmake/eomc.cmake) into committed snapshots (OUTPUT_DIR): tests/output/test_emit.cpp (the tractor) and
 # tests/output/test_canonical_order.cpp (the shuttle, with its massless
 # coordinates, and the tram, with its bonds) check that the committed files are fresh. With EOMC_PYTHON the tractor is also a Python module
->>>>>>> canonical
 # (build/python/tractor*.so).
 if(EOMC_PYTHON)
   eomc_add_model(TARGET eomc_model_tractor MODEL ../models/tractor.toml OUTPUT_DIR tractor PYTHON)

@@ -56,13 +56,4 @@ std::string peak_stresses_json(const std::string& model_name, const StressUnit& 
   return out + "  ]\n}\n";
 }
 
-SolvedInteractions interactions_as_values(const std::vector<std::string>& names) {
-  SolvedInteractions z;
-  z.unknowns = names;
-  z.n_interactions = names.size();
-  z.Z = GiNaC::matrix(static_cast<unsigned>(names.size()), static_cast<unsigned>(names.size()));
-  for (unsigned i = 0; i < names.size(); ++i) z.Z(i, i) = 1;
-  return z;
-}
-
 }  // namespace eomc

@@ -27,7 +27,9 @@ add_executable(eomc_tests
   test_nonlinear_simulation.cpp
   test_section_stress.cpp
   test_fast_paths.cpp
-  test_generated_models.cpp)
+  test_generated_models.cpp
+  model/test_expansion_limits.cpp
+  model/test_force_law_validation.cpp)
 target_link_libraries(eomc_tests PRIVATE eomc_generator eomc_runtime eomc_model_tractor GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(eomc_tests PRIVATE
   EOMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

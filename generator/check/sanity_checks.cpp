@@ -56,18 +56,18 @@ void negative_elements(const Derivation& d, std::vector<SanityWarning>& out) {
                                            "with negative = \"...\" in the element",
                                            w, what, x->text, value, meaning)});
     };
+    // A negative EI or JG of a section is an error before this (model/evaluate.hpp,
+    // require_possible_values); a rate or a damping may be negative on purpose.
     if (auto s = std::get_if<Spring>(&e.kind)) {
       check(s->stiffness, "stiffness", "spring rate");
       check(s->damping, "damping", "damping");
-    } else if (auto b = std::get_if<Beam>(&e.kind)) {
-      check(b->EI, "EI", "bending stiffness");
-      check(b->JG, "JG", "torsional stiffness");
+      if (s->law && s->law->kind == LawKind::asymmetric_damping) {  // the law's damping in bound and in rebound
+        check(s->law->bound, "law bound", "damping");
+        check(s->law->rebound, "law rebound", "damping");
+      }
     } else if (auto t = std::get_if<Torsion>(&e.kind)) {
       check(t->stiffness, "stiffness", "torsional spring rate");
-      check(t->JG, "JG", "torsional stiffness");
       check(t->damping, "damping", "damping");
-    } else if (auto b2 = std::get_if<Beam2>(&e.kind)) {
-      check(b2->EI, "EI", "bending stiffness");
     }
   }
 }

@@ -21,8 +21,9 @@ struct SanityWarning {
 };
 
 // In the spirit of a finite-element code's model checks (docs/model-format.md, "Sanity checks"):
-//  * a stiffness (spring stiffness, torsion stiffness or JG/length, beam EI or JG) or a damping
-//    that is negative at the parameter values, in an element without `negative = "reason"`;
+//  * a spring rate (spring or torsion stiffness) or a damping (an asymmetric damping law's bound
+//    and rebound too) that is negative at the parameter values, in an element without
+//    `negative = "reason"` (a negative EI or JG is an error: model/evaluate.hpp);
 //  * K indefinite: a mode of K v = w^2 M v with w^2 < -zero_tolerance x max |w^2| (statically
 //    unstable), named with its largest coordinates;
 //  * mechanisms: zero modes (|w^2| <= zero_tolerance x max |w^2|) beyond the rigid-body motions the

@@ -10,6 +10,7 @@
 #include "derive/lagrange_route.hpp"
 #include "derive/linear_form.hpp"
 #include "derive/solve.hpp"
+#include "model/evaluate.hpp"
 #include "model/model_error.hpp"
 
 namespace eomc {
@@ -111,7 +112,12 @@ rt::LawValue law_value(const NonlinearElement& el, const rt::ForceLaw& law, doub
   GiNaC::exmap at = values;
   at[el.e] = GiNaC::numeric(e);
   at[el.e_dot] = GiNaC::numeric(edot);
-  return {value_of(el.force, at), value_of(el.force.diff(el.e), at), value_of(el.force.diff(el.e_dot), at)};
+  // Evaluated with named faults: an iterate may leave the law's domain (sqrt(e) at e < 0).
+  const ExprText& text = *el.spring->law->force;
+  const std::string what = fmt::format("element '{}' law force", el.name);
+  const std::string where = fmt::format("the parameter values and e = {:g}, e_dot = {:g} (an iterate of the static equilibrium)", e, edot);
+  return {law_expression_value(el.force, at, text, what, where), law_expression_value(el.force.diff(el.e), at, text, "the slope in e of " + what, where),
+          law_expression_value(el.force.diff(el.e_dot), at, text, "the slope in e_dot of " + what, where)};
 }
 
 }  // namespace

@@ -22,6 +22,7 @@ Derivation derive_model(Model model, const std::map<std::string, GiNaC::numeric>
   d.symbols = std::make_unique<SymbolTable>(*d.model, overrides);
   require_positive_lengths(*d.symbols, d.symbols->parameter_values());
   require_evaluable_items(*d.symbols, d.symbols->parameter_values());
+  require_possible_values(*d.symbols, d.symbols->parameter_values());
   require_valid_beam_sections(*d.symbols, d.symbols->parameter_values());
   d.kinematics = std::make_unique<Kinematics>(*d.symbols);
   d.energies = lagrange_energies(*d.symbols, *d.kinematics);

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -90,6 +91,9 @@ class Evaluator : public GiNaC::map_function {
           !exact_power_fits(GiNaC::ex_to<numeric>(b), GiNaC::ex_to<numeric>(x)))
         throw Fault{fmt::format("'{}' is too large to compute exactly ({} raised to {})", text_of(e), number_text(*bv), number_text(*xv))};
     }
+    // The values may have more bits than the parser assumed of their symbols: (a x)^40 holds a^40.
+    if (std::string why = expansion_beyond_limits(power_size(expanded_size(b), x)); !why.empty())
+      throw Fault{fmt::format("'{}' is too large there: {}", text_of(e), why)};
     try {
       return GiNaC::pow(b, x);
     } catch (const std::exception& ex) {
@@ -164,10 +168,11 @@ class Evaluator : public GiNaC::map_function {
 
 }  // namespace
 
-GiNaC::ex evaluate_at(const GiNaC::ex& e, const GiNaC::exmap& values, const ExprText& text, const std::string& what) {
+GiNaC::ex evaluate_at(const GiNaC::ex& e, const GiNaC::exmap& values, const ExprText& text, const std::string& what,
+                      const std::string& at) {
   auto fail = [&](const std::string& reason) {
     std::string quoted = text.text.size() <= 120 ? fmt::format(" = '{}'", text.text) : std::string();
-    throw ModelError(text.loc, fmt::format("{}{} cannot be evaluated at the parameter values: {}", what, quoted, reason));
+    throw ModelError(text.loc, fmt::format("{}{} cannot be evaluated at {}: {}", what, quoted, at, reason));
   };
   try {
     Evaluator evaluate(values);
@@ -199,12 +204,19 @@ void for_each_item_expression(const Model& m, const std::function<void(const Exp
     if (b.position) vec(*b.position, w + " position");
     for (const auto& p : b.points) vec(p.position, fmt::format("point '{}.{}'", b.name, p.name));
   }
+  if (m.gravity) vec(*m.gravity, "[model] gravity");
   for (const auto& e : m.elements) {
     std::string w = fmt::format("element '{}'", e.name);
     if (auto s = std::get_if<Spring>(&e.kind)) {
       f(s->stiffness, w + " stiffness");
       opt(s->damping, w + " damping");
       opt(s->deflection, w + " deflection");
+      if (s->law) {  // named as derive/force_laws.cpp reads them; the force needs e and e_dot (below)
+        opt(s->law->clearance, w + " law clearance");
+        for (size_t i = 0; i < s->law->coefficients.size(); ++i) f(s->law->coefficients[i], fmt::format("{} law coefficient of e^{}", w, i + 2));
+        opt(s->law->bound, w + " law bound");
+        opt(s->law->rebound, w + " law rebound");
+      }
     } else if (auto b = std::get_if<Beam>(&e.kind)) {
       f(b->length, w + " length");
       f(b->EI, w + " EI");
@@ -243,6 +255,86 @@ void require_evaluable_items(const SymbolTable& symbols, const GiNaC::exmap& val
     }
     evaluate_at(e, values, text, what);
   });
+  // An expression law where the statics start: its tension and both slopes at e = 0, e_dot = 0.
+  for (const auto& el : symbols.model().elements) {
+    const Spring* s = std::get_if<Spring>(&el.kind);
+    if (!s || !s->law || !s->law->force) continue;
+    const ExprText& text = *s->law->force;
+    std::string what = fmt::format("element '{}' law force", el.name);
+    GiNaC::symbol e("e"), e_dot("e_dot");
+    GiNaC::ex force;
+    try {
+      force = symbols.parse_with(text, scope_parameters, what, {{"e", e}, {"e_dot", e_dot}});
+    } catch (const ModelError&) {
+      continue;  // reported where the law is read (derive/force_laws.cpp)
+    }
+    GiNaC::exmap at = values;
+    at[e] = 0;
+    at[e_dot] = 0;
+    const std::string reference = "the parameter values and the reference e = 0, e_dot = 0";
+    law_expression_value(force, at, text, what, reference);
+    law_expression_value(force.diff(e), at, text, "the slope in e of " + what, reference);
+    law_expression_value(force.diff(e_dot), at, text, "the slope in e_dot of " + what, reference);
+  }
+}
+
+double law_expression_value(const GiNaC::ex& e, const GiNaC::exmap& values, const ExprText& force, const std::string& what,
+                            const std::string& at) {
+  GiNaC::ex v = evaluate_at(e, values, force, what, at);
+  std::optional<numeric> n;
+  try {
+    n = value_of(v);
+  } catch (const Fault& f) {
+    throw ModelError(force.loc, fmt::format("{} = '{}' cannot be evaluated at {}: {}", what, force.text, at, f.reason));
+  }
+  // evaluate_at has refused a number that is not finite and real; what is left is a symbol.
+  if (!n) throw ModelError(force.loc, fmt::format("{} = '{}' is not a number at {}: it may use only parameters, e and e_dot", what, force.text, at));
+  return n->to_double();
+}
+
+void require_possible_values(const SymbolTable& symbols, const GiNaC::exmap& values) {
+  // The value of an item, or nothing when it does not parse or is not a real number (those
+  // are reported by the stages that read and evaluate it).
+  auto value = [&](const ExprText& x, const std::string& what) -> std::optional<double> {
+    GiNaC::ex v;
+    try {
+      v = evaluate_at(symbols.parse(x, scope_parameters, what), values, x, what).evalf();
+    } catch (const ModelError&) {
+      return std::nullopt;
+    }
+    if (!GiNaC::is_a<numeric>(v) || !GiNaC::ex_to<numeric>(v).is_real()) return std::nullopt;
+    return GiNaC::ex_to<numeric>(v).to_double();
+  };
+  auto stiffness = [&](const std::optional<ExprText>& x, const std::string& what, const char* meaning) {
+    if (!x) return;
+    std::optional<double> v = value(*x, what);
+    if (v && *v < 0)
+      throw ModelError(x->loc, fmt::format("{} '{}' is {:g} at the parameter values: a {} cannot be negative (zero is a hinge; "
+                                           "`negative` exempts spring rates and dampings only)",
+                                           what, x->text, *v, meaning));
+  };
+  for (const auto& e : symbols.model().elements) {
+    std::string w = fmt::format("element '{}'", e.name);
+    if (auto b = std::get_if<Beam>(&e.kind)) {
+      stiffness(b->EI, w + " EI", "bending stiffness");
+      stiffness(b->JG, w + " JG", "torsional stiffness");
+    } else if (auto b2 = std::get_if<Beam2>(&e.kind)) {
+      stiffness(b2->EI, w + " EI", "bending stiffness");
+    } else if (auto t = std::get_if<Torsion>(&e.kind)) {
+      stiffness(t->JG, w + " JG", "torsional stiffness");
+      if (t->JG && t->length)
+        if (std::optional<double> v = value(*t->length, w + " length"); v && !(*v > 0))
+          throw ModelError(t->length->loc, fmt::format("{} length '{}' is {:g} at the parameter values: a torsion section (k = JG/length) "
+                                                       "needs a positive length",
+                                                       w, t->length->text, *v));
+    } else if (auto s = std::get_if<Spring>(&e.kind); s && s->law && s->law->clearance) {
+      const ExprText& c = *s->law->clearance;
+      if (std::optional<double> v = value(c, w + " law clearance"); v && *v < 0)
+        throw ModelError(c.loc, fmt::format("{} law clearance '{}' is {:g} at the parameter values: a gap's clearance cannot be negative "
+                                            "(0 is a stop touching at the reference)",
+                                            w, c.text, *v));
+    }
+  }
 }
 
 }  // namespace eomc

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <map>
 
 #include <fmt/format.h>
@@ -51,7 +52,7 @@ class Parser {
                                            max_expression_length));
     skip();
     if (i_ == s_.size()) fail(0, "it is empty");
-    ex v = sum();
+    ex v = sum().v;
     if (i_ < s_.size()) {
       if (s_[i_] == ')') fail(i_, "')' without a matching '('");
       fail(i_, fmt::format("expected an operator or the end at '{}'", token_at(i_)));
@@ -94,44 +95,75 @@ class Parser {
     ~Level() { --p.depth_; }
   };
 
-  ex sum() {
-    ex v = product();
+  // A parsed subexpression with the estimate of its expanded size (expanded_size).
+  struct Node {
+    ex v;
+    ExpandedSize size;
+  };
+  // The size of a new node from its operands', refused at `offset` beyond the limits. A
+  // numeric result is sized by its exact value (GiNaC has computed it).
+  Node checked(ex v, const ExpandedSize& estimate, size_t from, size_t offset) const {
+    ExpandedSize size = GiNaC::is_a<GiNaC::numeric>(v) ? number_size(GiNaC::ex_to<GiNaC::numeric>(v)) : estimate;
+    require_within_limits(size, from, offset);
+    return {std::move(v), size};
+  }
+  void require_within_limits(const ExpandedSize& estimate, size_t from, size_t offset) const {
+    if (std::string why = expansion_beyond_limits(estimate); !why.empty()) {
+      size_t to = i_;
+      while (to > from && (s_[to - 1] == ' ' || s_[to - 1] == '\t')) --to;
+      fail(offset, fmt::format("'{}': {} (nested powers and products of sums multiply)", s_.substr(from, to - from), why));
+    }
+  }
+
+  Node sum() {
+    size_t from = i_;
+    Node v = product();
     while (i_ < s_.size() && (s_[i_] == '+' || s_[i_] == '-')) {
+      size_t op_at = i_;
       char op = s_[i_++];
       skip();
-      ex r = product();
-      v = op == '+' ? v + r : v - r;
+      Node r = product();
+      ExpandedSize size = sum_size(v.size, r.size);
+      require_within_limits(size, from, op_at);
+      v = checked(op == '+' ? v.v + r.v : v.v - r.v, size, from, op_at);
     }
     return v;
   }
 
-  ex product() {
-    ex v = signed_power();
+  Node product() {
+    size_t from = i_;
+    Node v = signed_power();
     while (i_ < s_.size() && (s_[i_] == '*' || s_[i_] == '/')) {
+      size_t op_at = i_;
       char op = s_[i_++];
       skip();
       size_t where = i_;
-      ex r = signed_power();
-      if (op == '/' && r.is_zero()) fail(where, fmt::format("division by zero ('{}' is 0)", s_.substr(where, i_ - where)));
-      v = op == '*' ? v * r : v / r;
+      Node r = signed_power();
+      if (op == '/' && r.v.is_zero()) fail(where, fmt::format("division by zero ('{}' is 0)", s_.substr(where, i_ - where)));
+      // A quotient expands as the product with the divisor's expansion: (a + b)/(c + d) is
+      // counted as (a + b)(c + d), an upper bound.
+      ExpandedSize size = product_size(v.size, r.size);
+      require_within_limits(size, from, op_at);
+      v = checked(op == '*' ? v.v * r.v : v.v / r.v, size, from, op_at);
     }
     return v;
   }
 
-  ex signed_power() {
+  Node signed_power() {
     if (i_ < s_.size() && (s_[i_] == '-' || s_[i_] == '+')) {
       Level level(*this, i_);
       char op = s_[i_++];
       skip();
-      ex v = signed_power();
-      return op == '-' ? -v : v;
+      Node v = signed_power();
+      if (op == '-') v.v = -v.v;
+      return v;
     }
     return power();
   }
 
-  ex power() {
+  Node power() {
     size_t base_at = i_;
-    ex base = primary();
+    Node base = primary();
     if (i_ >= s_.size() || s_[i_] != '^') return base;
     size_t caret = i_++;
     skip();
@@ -142,30 +174,35 @@ class Parser {
       if (i_ < s_.size() && (s_[i_] == '-' || s_[i_] == '+')) {
         char op = s_[i_++];
         skip();
-        exponent = primary();
+        exponent = primary().v;
         if (op == '-') exponent = -exponent;
       } else {
-        exponent = primary();
+        exponent = primary().v;
       }
     }
     if (i_ < s_.size() && s_[i_] == '^') fail(i_, "chained powers: write a^(b^c) or (a^b)^c");
-    if (GiNaC::is_a<GiNaC::numeric>(base) && GiNaC::is_a<GiNaC::numeric>(exponent)) {
-      const auto& b = GiNaC::ex_to<GiNaC::numeric>(base);
+    if (GiNaC::is_a<GiNaC::numeric>(base.v) && GiNaC::is_a<GiNaC::numeric>(exponent)) {
+      const auto& b = GiNaC::ex_to<GiNaC::numeric>(base.v);
       const auto& x = GiNaC::ex_to<GiNaC::numeric>(exponent);
       if (!exact_power_fits(b, x))
         fail(caret, fmt::format("'{}' is too large to compute exactly (more than {} bits)", s_.substr(base_at, i_ - base_at), max_exact_bits));
     }
     if (GiNaC::is_a<GiNaC::numeric>(exponent) && GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(exponent)) > max_exponent)
       fail(exp_at, fmt::format("the exponent '{}' is beyond ±{}", s_.substr(exp_at, i_ - exp_at), max_exponent));
-    if (std::string why = undefined_power(base, exponent); !why.empty()) fail(base_at, why);
+    if (std::string why = undefined_power(base.v, exponent); !why.empty()) fail(base_at, why);
+    // Before GiNaC builds it: (c x)^n holds c^n, and a power of a power multiplies the exponents.
+    ExpandedSize size = power_size(base.size, exponent);
+    require_within_limits(size, base_at, caret);
+    ex v;
     try {
-      return GiNaC::pow(base, exponent);
+      v = GiNaC::pow(base.v, exponent);
     } catch (const std::exception& x) {
       fail(base_at, fmt::format("'{}' cannot be evaluated ({})", s_.substr(base_at, i_ - base_at), x.what()));
     }
+    return checked(std::move(v), size, base_at, caret);
   }
 
-  ex primary() {
+  Node primary() {
     if (i_ >= s_.size()) fail(i_, "expected a number, a name or '(' at the end");
     char c = s_[i_];
     size_t start = i_;
@@ -174,7 +211,7 @@ class Parser {
       ++i_;
       skip();
       if (i_ < s_.size() && s_[i_] == ')') fail(i_, "expected a number, a name or '(' at ')'");
-      ex v = sum();
+      Node v = sum();
       if (i_ >= s_.size() || s_[i_] != ')') {
         if (i_ >= s_.size()) fail(start, "'(' without a matching ')'");
         fail(i_, fmt::format("expected an operator or ')' at '{}'", token_at(i_)));
@@ -198,7 +235,8 @@ class Parser {
                                                   what_, max_decimal_exponent));
       }
       skip();
-      return exact_rational(literal);
+      GiNaC::numeric n = exact_rational(literal);
+      return {n, number_size(n)};
     }
     if (identifier_start(c)) {
       while (i_ < s_.size() && identifier_char(s_[i_])) ++i_;
@@ -211,9 +249,12 @@ class Parser {
         size_t open = i_++;
         skip();
         std::vector<ex> args;
+        std::vector<ExpandedSize> sizes;
         if (i_ < s_.size() && s_[i_] == ')') fail(i_, fmt::format("'{}' needs {} argument(s)", name, f->second.first));
         while (true) {
-          args.push_back(sum());
+          Node a = sum();
+          args.push_back(a.v);
+          sizes.push_back(a.size);
           if (i_ < s_.size() && s_[i_] == ',') {
             ++i_;
             skip();
@@ -234,14 +275,23 @@ class Parser {
           fail(start, fmt::format("the exponent of '{}' is beyond ±{}", s_.substr(start, i_ - start), max_exponent));
         std::string why = name == "pow" ? undefined_power(args[0], args[1]) : undefined_call(name, args[0]);
         if (!why.empty()) fail(start, why);
+        // pow and sqrt are powers (GiNaC's sqrt(x) is x^(1/2)); any other call is one factor
+        // whose arguments were sized where they were built.
+        ExpandedSize size;
+        if (name == "pow") size = power_size(sizes[0], args[1]);
+        else if (name == "sqrt") size = power_size(sizes[0], GiNaC::numeric(1, 2));
+        require_within_limits(size, start, start);
+        ex v;
         try {
-          return f->second.second(args);
+          v = f->second.second(args);
         } catch (const std::exception& x) {  // GiNaC's eval of e.g. log(0), tan(Pi/2): not a ModelError here
           fail(start, fmt::format("'{}' cannot be evaluated ({})", s_.substr(start, i_ - start), x.what()));
         }
+        return checked(std::move(v), size, start, start);
       }
-      if (name == "Pi") return GiNaC::Pi;
-      return resolve_(name, start);
+      if (name == "Pi") return {GiNaC::Pi, {}};
+      ex v = resolve_(name, start);
+      return {v, expanded_size(v)};
     }
     if (c == ')') fail(i_, "expected a number, a name or '(' at ')'");
     if (std::string("+-*/^,").find(c) != std::string::npos) fail(i_, fmt::format("expected a number, a name or '(' at '{}'", c));
@@ -285,6 +335,70 @@ bool exact_power_fits(const GiNaC::numeric& base, const GiNaC::numeric& exponent
   if (e > GiNaC::numeric(static_cast<long>(max_exact_bits))) return false;
   double bits = static_cast<double>(GiNaC::numer(base).int_length() + GiNaC::denom(base).int_length());
   return bits * e.to_double() <= static_cast<double>(max_exact_bits);
+}
+
+ExpandedSize number_size(const GiNaC::numeric& n) {
+  if (!n.is_rational()) return {};  // a float stays one double, a complex two
+  double bits = 0;
+  for (const GiNaC::numeric& part : {GiNaC::numer(n), GiNaC::denom(n)}) {
+    GiNaC::numeric a = GiNaC::abs(part);
+    if (a.is_zero() || a == 1) continue;
+    long length = a.int_length();  // 2^(length-1) <= a < 2^length
+    // log2 exactly enough: the leading 53 bits as a double, the rest as a shift.
+    bits += length > 1000 ? static_cast<double>(length) : std::log2(a.to_double());
+  }
+  return {1, bits};
+}
+
+ExpandedSize sum_size(const ExpandedSize& a, const ExpandedSize& b) {
+  // Terms add; coefficients that meet add too: log2(2^a + 2^b).
+  double hi = std::max(a.bits, b.bits), lo = std::min(a.bits, b.bits);
+  return {a.terms + b.terms, hi + std::log2(1 + std::exp2(lo - hi))};
+}
+
+ExpandedSize product_size(const ExpandedSize& a, const ExpandedSize& b) {
+  // Every term of one by every term of the other; a coefficient of the result sums at most
+  // min(terms) products of coefficients.
+  return {a.terms * b.terms, a.bits + b.bits + std::log2(std::min(a.terms, b.terms))};
+}
+
+ExpandedSize power_size(const ExpandedSize& base, const GiNaC::ex& exponent) {
+  // The integer power n that expansion multiplies out: |x| rounded up for a number x (the
+  // fractional part stays a root of the base), the number in a sum (a^(y+3) = a^y a^3), none
+  // for a symbolic exponent (a^y stays one factor).
+  GiNaC::numeric x = 0;
+  if (GiNaC::is_a<GiNaC::numeric>(exponent)) x = GiNaC::ex_to<GiNaC::numeric>(exponent);
+  else if (GiNaC::is_a<GiNaC::add>(exponent))
+    for (size_t i = 0; i < exponent.nops(); ++i)
+      if (GiNaC::is_a<GiNaC::numeric>(exponent.op(i))) x = GiNaC::ex_to<GiNaC::numeric>(exponent.op(i));
+  if (!x.is_real()) return {1, base.bits};
+  double n = std::ceil(std::fabs(x.to_double()));
+  if (n <= 1) return n == 0 ? ExpandedSize{1, 0} : base;
+  // (t terms)^n has at most C(t + n - 1, n) terms (the monomials of degree n in t
+  // variables), each coefficient a multinomial coefficient (at most t^n) times n coefficients.
+  double t = base.terms;
+  double terms = std::exp2((std::lgamma(t + n) - std::lgamma(t) - std::lgamma(n + 1)) / std::log(2.0));
+  return {std::max(1.0, std::round(terms)), n * (base.bits + std::log2(t))};
+}
+
+ExpandedSize expanded_size(const GiNaC::ex& e) {
+  if (GiNaC::is_a<GiNaC::numeric>(e)) return number_size(GiNaC::ex_to<GiNaC::numeric>(e));
+  if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
+    bool add = GiNaC::is_a<GiNaC::add>(e);
+    ExpandedSize s = expanded_size(e.op(0));
+    for (size_t i = 1; i < e.nops(); ++i) s = add ? sum_size(s, expanded_size(e.op(i))) : product_size(s, expanded_size(e.op(i)));
+    return s;
+  }
+  if (GiNaC::is_a<GiNaC::power>(e)) return power_size(expanded_size(e.op(0)), e.op(1));
+  return {};  // a symbol, a constant, a function call: one factor
+}
+
+std::string expansion_beyond_limits(const ExpandedSize& s) {
+  if (!(s.terms <= max_expanded_terms))
+    return fmt::format("it would expand to about {:.3g} terms; an expression may expand to at most {:g}", s.terms, max_expanded_terms);
+  if (!(s.bits <= max_expanded_bits))
+    return fmt::format("it would expand to coefficients of about {:.3g} bits; at most {:g} are allowed", s.bits, max_expanded_bits);
+  return "";
 }
 
 GiNaC::ex parse_expression(const ExprText& e, const std::string& what, const NameResolver& resolve) {

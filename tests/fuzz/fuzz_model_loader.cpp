@@ -20,6 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     GiNaC::exmap values = symbols.parameter_values();
     eomc::require_positive_lengths(symbols, values);
     eomc::require_evaluable_items(symbols, values);
+    eomc::require_possible_values(symbols, values);
   } catch (const eomc::ModelError&) {
   }
   return 0;

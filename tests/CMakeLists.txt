@@ -30,6 +30,8 @@ add_executable(eomc_tests
   test_generated_models.cpp
   model/test_expansion_limits.cpp
   model/test_force_law_validation.cpp)
+# Tests in per-stage folders (tests/model/...) include the shared helpers as "test_helpers.hpp".
+target_include_directories(eomc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(eomc_tests PRIVATE eomc_generator eomc_runtime eomc_model_tractor GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(eomc_tests PRIVATE
   EOMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -33,7 +33,8 @@ std::string text_of(const ex& e) {
 std::string number_text(const numeric& n) {
   if (n.is_rational() && GiNaC::numer(n).int_length() < 40 && GiNaC::denom(n).int_length() < 40) return text_of(n);
   if (!n.is_real()) return text_of(n.evalf());
-  return fmt::format("{:g}", n.to_double());
+  if (double d = n.to_double(); std::isfinite(d)) return fmt::format("{:g}", d);
+  return fmt::format("a number of {} bits", GiNaC::numer(n).int_length() + GiNaC::denom(n).int_length());
 }
 
 // The numeric value of an evaluated subexpression without symbols, or nothing.

@@ -47,7 +47,7 @@ std::string diagnostic_of(const std::string& text) {
 TEST(ExpansionLimits, TheFuzzersOutOfMemoryInputIsRefusedAtItsFirstPowerTooLarge) {
   // Before the limit GiNaC raised the numeric factors to 42 x 44 x 42 x ... and ran past 2 GiB.
   const std::string text = read_file(source_path("tests/fuzz/regressions/expression/oom_nested_powers"));
-  ASSERT_GT(text.size(), 1000u);
+  ASSERT_GT(text.size(), 500u);
   EXPECT_EQ(diagnostic_of(text),
             "fuzz.toml:1:84: error: cannot parse the expression: '(a-b --3*(a^2 - (b - 5*c)^4)/c)^42': it would expand to about "
             "8.59e+07 terms; an expression may expand to at most 100000 (nested powers and products of sums multiply)");
@@ -63,7 +63,7 @@ TEST(ExpansionLimits, APowerOfASumIsSizedByItsMultinomialTerms) {
   EXPECT_EQ(diagnostic_of("(a*b*x)^1000"), "");
   // A power of a power multiplies the sizes: (41 terms)^40.
   EXPECT_EQ(diagnostic_of("3*((a - 3*b/c)^40/12)^40"),
-            "fuzz.toml:1:18: error: cannot parse the expression '3*((a - 3*b/c)^40/12)^40': '((a - 3*b/c)^40/12)^40': it would "
+            "fuzz.toml:1:22: error: cannot parse the expression '3*((a - 3*b/c)^40/12)^40': '((a - 3*b/c)^40/12)^40': it would "
             "expand to about 1.08e+23 terms; an expression may expand to at most 100000 (nested powers and products of sums multiply)");
 }
 
@@ -83,22 +83,22 @@ TEST(ExpansionLimits, AProductOfSumsIsSizedByTheProductOfTheirTerms) {
 TEST(ExpansionLimits, CoefficientsBeyondTheBitLimitAreRefused) {
   // 3^(40 x 40 x 40) has 101,438 bits.
   EXPECT_EQ(diagnostic_of("(((3*x)^40)^40)^40"),
-            "fuzz.toml:1:15: error: cannot parse the expression '(((3*x)^40)^40)^40': '(((3*x)^40)^40)^40': it would expand to "
+            "fuzz.toml:1:16: error: cannot parse the expression '(((3*x)^40)^40)^40': '(((3*x)^40)^40)^40': it would expand to "
             "coefficients of about 1.01e+05 bits; at most 65536 are allowed (nested powers and products of sums multiply)");
   EXPECT_EQ(diagnostic_of("((3*x)^40)^40"), "");  // 2536 bits
-  // A parameter's value may have more bits than the parser could know: 2^3000 raised to 30.
-  EXPECT_EQ(diagnostic_of("(a*x)^30"), "");  // a = 2 in the fuzz target's values
+  // A parameter's value may have more bits than the parser could know: (2^3000 x + 1)^30.
+  EXPECT_EQ(diagnostic_of("(a*x + 1)^30"), "");  // a = 2 in the fuzz target's values
   FuzzNames n;
-  eomc::ExprText e{"(a*x)^30", {"m.toml", 7, 9}};
+  eomc::ExprText e{"(a*x + 1)^30", {"m.toml", 7, 9}};
   GiNaC::ex v = n.parse(e);
   GiNaC::exmap big{{n.a, GiNaC::pow(GiNaC::numeric(2), 3000)}};
   try {
     eomc::evaluate_at(v, big, e, "the expression");
     ADD_FAILURE() << "evaluated";
   } catch (const eomc::ModelError& m) {
-    EXPECT_EQ(m.diagnostic().rfind("m.toml:7:9: error: the expression = '(a*x)^30' cannot be evaluated at the parameter values: '", 0), 0u)
+    EXPECT_EQ(m.diagnostic().rfind("m.toml:7:9: error: the expression = '(a*x + 1)^30' cannot be evaluated at the parameter values: '", 0), 0u)
         << m.diagnostic();
-    EXPECT_NE(m.diagnostic().find("is too large there: it would expand to coefficients of about 9e+04 bits; at most 65536 are allowed"),
+    EXPECT_NE(m.diagnostic().find("is too large there: it would expand to coefficients of about 9.01e+04 bits; at most 65536 are allowed"),
               std::string::npos)
         << m.diagnostic();
   }

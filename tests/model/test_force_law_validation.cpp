@@ -45,11 +45,11 @@ std::string quarter_car_with(const std::string& law, const std::string& gravity 
 }
 
 // Runs `args` on `text` written as m.toml; the model's path comes back for the messages.
-struct Run {
+struct Outcome {
   std::string model;
   CliResult r;
 };
-Run run_on(const std::string& name, const std::string& text, std::vector<std::string> args) {
+Outcome run_on(const std::string& name, const std::string& text, std::vector<std::string> args) {
   auto dir = scratch_dir("law-validation-" + name);
   std::string model = write_file(dir / "m.toml", text);
   args.insert(args.begin() + 1, model);
@@ -58,7 +58,7 @@ Run run_on(const std::string& name, const std::string& text, std::vector<std::st
 
 // `print` refuses the model with exactly one line, `model:line: error: message...`, exit 2.
 void expect_error(const std::string& name, const std::string& text, const std::string& at, const std::string& message) {
-  Run x = run_on(name, text, {"print"});
+  Outcome x = run_on(name, text, {"print"});
   EXPECT_EQ(x.r.code, eomc::exit_model_error) << x.r.err;
   EXPECT_EQ(x.r.out, "");
   EXPECT_EQ(x.r.err, x.model + ":" + at + ": error: " + message + "\n");
@@ -85,7 +85,7 @@ TEST(ForceLawValidation, AnExpressionLawLeavingItsDomainInTheStaticsIsLocated) {
   // Fine at the reference (slope ks), but the first Newton step compresses the suspension by
   // the body's weight over ks (e about -0.15 m), where (1 + 100 e)^(1/2) has no real value.
   std::string text = quarter_car_with("law = { kind = \"expression\", force = \"ks*e*(1 + 100*e)^(1/2) + cs*e_dot\" }");
-  Run x = run_on("domain", text, {"statics"});
+  Outcome x = run_on("domain", text, {"statics"});
   EXPECT_EQ(x.r.code, eomc::exit_model_error) << x.r.err;
   const std::string head = x.model + ":" + line_col(text, "ks*e*(1 + 100*e)^(1/2) + cs*e_dot") +
                            ": error: element 'suspension' law force = 'ks*e*(1 + 100*e)^(1/2) + cs*e_dot' cannot be evaluated at "
@@ -103,7 +103,7 @@ TEST(ForceLawValidation, GravityDividingByZeroIsLocatedAtItsComponent) {
   expect_error("gravity", text, line_col(text, "-g/(ms - 250)"),
                "[model] gravity along Z = '-g/(ms - 250)' cannot be evaluated at the parameter values: division by zero ('-250+ms' is 0)");
   // Defined at another mass.
-  Run ok = run_on("gravity-ok", text, {"statics", "--set", "ms=300"});
+  Outcome ok = run_on("gravity-ok", text, {"statics", "--set", "ms=300"});
   EXPECT_EQ(ok.r.code, 0) << ok.r.err;
 }
 
@@ -128,13 +128,13 @@ TEST(ForceLawValidation, ANegativeClearanceIsRefusedAtItsKey) {
                "element 'suspension' law clearance '-gap' is -0.02 at the parameter values: a gap's clearance cannot be negative (0 is "
                "a stop touching at the reference)");
   // Zero is a stop that touches at the reference.
-  Run zero = run_on("clearance-zero", replaced(text, "\"-gap\"", "0"), {"statics"});
+  Outcome zero = run_on("clearance-zero", replaced(text, "\"-gap\"", "0"), {"statics"});
   EXPECT_EQ(zero.r.code, 0) << zero.r.err;
 }
 
 TEST(ForceLawValidation, ANegativeAsymmetricDampingIsWarnedAboutAsANegativeDampingIs) {
   std::string text = quarter_car_with("law = { kind = \"asymmetric_damping\", bound = \"-cb\", rebound = \"cr\" }");
-  Run x = run_on("bound-negative", text, {"check"});
+  Outcome x = run_on("bound-negative", text, {"check"});
   EXPECT_EQ(x.r.code, 0) << x.r.err;
   EXPECT_NE(x.r.err.find(x.model + ":" + line_col(text, "-cb") +
                          ": warning: element 'suspension' law bound '-cb' is -800 at the parameter values: a negative damping; if "
@@ -144,13 +144,13 @@ TEST(ForceLawValidation, ANegativeAsymmetricDampingIsWarnedAboutAsANegativeDampi
   EXPECT_EQ(x.r.err.find("law rebound"), std::string::npos) << x.r.err;
   // The same warning a negative damping gets.
   std::string damping = replaced(quarter_car_with(""), "damping = \"cs\"", "damping = \"-cs\"");
-  Run d = run_on("damping-negative", damping, {"check"});
+  Outcome d = run_on("damping-negative", damping, {"check"});
   EXPECT_NE(d.r.err.find("warning: element 'suspension' damping '-cs' is -1000 at the parameter values: a negative damping; if intended"),
             std::string::npos)
       << d.r.err;
   // And the element's reason silences it.
   std::string stated = replaced(text, "name = \"suspension\"\n", "name = \"suspension\"\nnegative = \"a test of the warning\"\n");
-  Run s = run_on("bound-stated", stated, {"check"});
+  Outcome s = run_on("bound-stated", stated, {"check"});
   EXPECT_EQ(s.r.code, 0) << s.r.err;
   EXPECT_EQ(s.r.err.find("law bound"), std::string::npos) << s.r.err;
 }
@@ -172,7 +172,7 @@ TEST(ForceLawValidation, ANegativeBeamStiffnessIsAnErrorEvenWithAReason) {
                "element 'section' JG 'JG - 2*JG' is -15000 at the parameter values: a torsional stiffness cannot be negative (zero is a "
                "hinge; `negative` exempts spring rates and dampings only)");
   // A zero EI is a hinge: refused only as a mechanism would be, never as impossible.
-  Run zero = run_on("beam-ei-zero", replaced(cantilever, "EI = \"EI\"", "EI = 0"), {"print"});
+  Outcome zero = run_on("beam-ei-zero", replaced(cantilever, "EI = \"EI\"", "EI = 0"), {"print"});
   EXPECT_EQ(zero.r.err.find("cannot be negative"), std::string::npos) << zero.r.err;
 }
 
@@ -193,7 +193,7 @@ TEST(ForceLawValidation, ANegativeBeam2OrTorsionStiffnessIsAnError) {
   std::string length = replaced(torsion, "JG = \"-JG\"\nlength = \"L\"", "JG = \"JG\"\nlength = \"L - L\"");
   expect_error("torsion-length", length, line_col(length, "L - L"),
                "element 'twist' length 'L - L' is 0 at the parameter values: a torsion section (k = JG/length) needs a positive length");
-  Run ok = run_on("torsion-ok", replaced(torsion, "JG = \"-JG\"", "JG = \"JG\""), {"print"});
+  Outcome ok = run_on("torsion-ok", replaced(torsion, "JG = \"-JG\"", "JG = \"JG\""), {"print"});
   EXPECT_EQ(ok.r.code, 0) << ok.r.err;
 }
 

@@ -2,7 +2,8 @@
 # Gathers the fuzz targets' seed corpus into DIR/<target>/ from the repository's model and
 # scenario files: whole files for the model loader and the scenario loader, every quoted string
 # of them for the expression parser, every `when` string for the conditions. The committed
-# seeds and regressions (tests/fuzz/corpus/<target>/) are passed to the fuzzers beside these.
+# seeds (tests/fuzz/corpus/<target>/) and fixed findings (tests/fuzz/regressions/<target>/) are
+# passed to the fuzzers beside these, and replayed first by scripts/fuzz.sh.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:?usage: scripts/fuzz_corpus.sh DIR}

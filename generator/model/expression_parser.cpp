@@ -43,8 +43,10 @@ const std::map<std::string, std::pair<size_t, ex (*)(const std::vector<ex>&)>>& 
 
 class Parser {
  public:
-  Parser(const ExprText& e, const std::string& what, const NameResolver& resolve)
-      : e_(e), s_(e.text), what_(what), resolve_(resolve) {}
+  Parser(const ExprText& e, const std::string& what, const NameResolver& resolve, const NameSize& name_size)
+      : e_(e), s_(e.text), what_(what), resolve_(resolve), name_size_(name_size) {}
+
+  ExpandedSize size;  // of the expression run() returns
 
   ex run() {
     if (s_.size() > max_expression_length)
@@ -52,7 +54,8 @@ class Parser {
                                            max_expression_length));
     skip();
     if (i_ == s_.size()) fail(0, "it is empty");
-    ex v = sum().v;
+    auto [v, whole] = sum();
+    size = whole;
     if (i_ < s_.size()) {
       if (s_[i_] == ')') fail(i_, "')' without a matching '('");
       fail(i_, fmt::format("expected an operator or the end at '{}'", token_at(i_)));
@@ -291,7 +294,9 @@ class Parser {
       }
       if (name == "Pi") return {GiNaC::Pi, {}};
       ex v = resolve_(name, start);
-      return {v, expanded_size(v)};
+      ExpandedSize size = name_size_ ? name_size_(v) : expanded_size(v);
+      require_within_limits(size, start, start);
+      return {v, size};
     }
     if (c == ')') fail(i_, "expected a number, a name or '(' at ')'");
     if (std::string("+-*/^,").find(c) != std::string::npos) fail(i_, fmt::format("expected a number, a name or '(' at '{}'", c));
@@ -302,6 +307,7 @@ class Parser {
   const std::string& s_;
   const std::string& what_;
   const NameResolver& resolve_;
+  const NameSize& name_size_;
   size_t i_ = 0;
   int depth_ = 0;
 };
@@ -402,8 +408,16 @@ std::string expansion_beyond_limits(const ExpandedSize& s) {
 }
 
 GiNaC::ex parse_expression(const ExprText& e, const std::string& what, const NameResolver& resolve) {
+  return parse_expression(e, what, resolve, {}, nullptr);
+}
+
+GiNaC::ex parse_expression(const ExprText& e, const std::string& what, const NameResolver& resolve, const NameSize& name_size,
+                           ExpandedSize* size) {
   register_special_functions();
-  return Parser(e, what, resolve).run();
+  Parser p(e, what, resolve, name_size);
+  GiNaC::ex v = p.run();
+  if (size) *size = p.size;
+  return v;
 }
 
 }  // namespace eomc

@@ -32,6 +32,14 @@ using NameResolver = std::function<GiNaC::ex(const std::string& name, size_t off
 // besselI0 besselI1.
 GiNaC::ex parse_expression(const ExprText& e, const std::string& what, const NameResolver& resolve);
 
+struct ExpandedSize;
+// The expanded size of what a resolved name stands for (a derived parameter is one symbol in
+// the expression, but its definition where the derivation writes it out); empty: expanded_size.
+using NameSize = std::function<ExpandedSize(const GiNaC::ex& resolved)>;
+// Same, sizing names by `name_size`, and giving the expression's own size in `size` (when not null).
+GiNaC::ex parse_expression(const ExprText& e, const std::string& what, const NameResolver& resolve, const NameSize& name_size,
+                           ExpandedSize* size);
+
 // Whether `name` is a function or constant the parser knows (such names are never symbols).
 bool known_function_or_constant(const std::string& name);
 

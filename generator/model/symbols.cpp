@@ -178,8 +178,10 @@ SymbolTable::SymbolTable(const Model& model, const std::map<std::string, GiNaC::
   // Derived parameters may use only parameters defined before them.
   for (const auto& d : model.derived) {
     parsing_limit_ = table_.at(d.name).order;
-    GiNaC::ex def = parse(d.expr, scope_parameters, fmt::format("derived parameter '{}'", d.name));
+    ExpandedSize size;
+    GiNaC::ex def = parse_sized(d.expr, scope_parameters, fmt::format("derived parameter '{}'", d.name), {}, &size);
     derived_[table_.at(d.name).sym] = def;
+    derived_size_[d.name] = size;
   }
   parsing_limit_ = SIZE_MAX;
 }
@@ -247,6 +249,11 @@ GiNaC::ex SymbolTable::parse(const ExprText& e, unsigned scope, const std::strin
 
 GiNaC::ex SymbolTable::parse_with(const ExprText& e, unsigned scope, const std::string& what,
                                   const std::map<std::string, GiNaC::ex>& locals) const {
+  return parse_sized(e, scope, what, locals, nullptr);
+}
+
+GiNaC::ex SymbolTable::parse_sized(const ExprText& e, unsigned scope, const std::string& what,
+                                   const std::map<std::string, GiNaC::ex>& locals, ExpandedSize* size) const {
   auto at = [&](size_t offset) {
     SourceLoc l = e.loc;
     l.column += static_cast<int>(offset);
@@ -274,7 +281,14 @@ GiNaC::ex SymbolTable::parse_with(const ExprText& e, unsigned scope, const std::
       throw ModelError(at(start), fmt::format("'{}' is {}; {} may only use {}", name, scope_word(entry.kind), what, allowed_words(scope)));
     return entry.sym;
   };
-  return parse_expression(e, what, resolve);
+  // A derived parameter counts as its definition written out.
+  auto name_size = [&](const GiNaC::ex& v) -> ExpandedSize {
+    if (GiNaC::is_a<GiNaC::symbol>(v))
+      if (auto it = derived_size_.find(GiNaC::ex_to<GiNaC::symbol>(v).get_name()); it != derived_size_.end() && derived_.count(v))
+        return it->second;
+    return expanded_size(v);
+  };
+  return parse_expression(e, what, resolve, name_size, size);
 }
 
 GiNaC::exmap SymbolTable::parameter_values(const std::map<std::string, GiNaC::numeric>& overrides) const {

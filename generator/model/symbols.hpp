@@ -7,6 +7,7 @@
 
 #include <ginac/ginac.h>
 
+#include "model/expression_parser.hpp"
 #include "model/model_ir.hpp"
 
 namespace eomc {
@@ -123,6 +124,8 @@ class SymbolTable {
     SourceLoc loc;
   };
   void add(const std::string& name, const std::string& tex, Scope kind, const SourceLoc& loc);
+  GiNaC::ex parse_sized(const ExprText& e, unsigned scope, const std::string& what, const std::map<std::string, GiNaC::ex>& locals,
+                        ExpandedSize* size) const;
 
   const Model& model_;
   std::map<std::string, Entry> table_;
@@ -137,6 +140,9 @@ class SymbolTable {
   size_t n_load_inputs_ = 0;
   std::vector<GiNaC::numeric> plain_values_;
   GiNaC::exmap derived_, to_rates_;
+  // Each derived parameter's definition's expanded size with the derived parameters it uses
+  // written out (route_check and the Newton-Euler route expand items so), for the parser.
+  std::map<std::string, ExpandedSize> derived_size_;
 };
 
 // Default LaTeX name: leading letters, then the rest as a subscript ("J1X" -> "J_{1X}").

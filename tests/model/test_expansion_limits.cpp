@@ -125,3 +125,34 @@ TEST(ExpansionLimits, InAModelTheLimitIsLocatedInsideTheItemsString) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ExpansionLimits, ADerivedParameterCountsAsItsDefinition) {
+  // d1 is a sum of 41 terms once expanded; d2 uses it as that, not as one symbol: the routes'
+  // check writes derived parameters out and expands (check/route_check.cpp).
+  std::string text = read_file(data_path("models/quarter_car.toml"));
+  size_t at = text.find("[coordinates]");
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at, "[derived]\nd1 = \"(ks + kt)^40\"\nd2 = \"(d1 + ms)^40\"\n\n");
+  auto dir = scratch_dir("expansion-limit-derived");
+  std::string model = write_file(dir / "m.toml", text);
+  CliResult r = run({"print", model});
+  EXPECT_EQ(r.code, eomc::exit_model_error) << r.err;
+  size_t pos = text.find("(d1 + ms)^40");
+  int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
+  int column = static_cast<int>(pos - text.rfind('\n', pos)) + 9;  // the '^'
+  EXPECT_EQ(r.err.rfind(fmt::format("{}:{}:{}: error: cannot parse derived parameter 'd2' '(d1 + ms)^40': '(d1 + ms)^40': it would expand "
+                                    "to about ",
+                                    model, line, column),
+                        0),
+            0u)
+      << r.err;
+  // Alone, each is within the limit.
+  std::string one = read_file(data_path("models/quarter_car.toml"));
+  one.insert(one.find("[coordinates]"), "[derived]\nd1 = \"(ks + kt)^40\"\nd2 = \"(ms + mu)^40\"\n\n");
+  CliResult ok = run({"print", write_file(dir / "ok.toml", one)});
+  EXPECT_EQ(ok.code, 0) << ok.err;
+}
+
+}  // namespace

@@ -10,6 +10,8 @@ add_executable(eomc_tests
   model/test_loader_errors.cpp
   model/test_conditions.cpp
   model/test_hardening.cpp
+  model/test_expansion_limits.cpp
+  model/test_force_law_validation.cpp
   derive/test_small_models.cpp
   derive/test_force_laws.cpp
   check/test_route_check.cpp

@@ -6,6 +6,7 @@
 #include "check/check_derivation.hpp"
 #include "derive/solve.hpp"
 #include "model/conditions.hpp"
+#include "model/evaluate.hpp"
 #include "model/symbols.hpp"
 
 namespace eomc {
@@ -46,6 +47,8 @@ EvaluatedPoint TopologyCache::evaluate(const std::map<std::string, GiNaC::numeri
   if (!d.bonds) try {
     p.values = d.symbols->parameter_values(overrides);
     require_positive_lengths(*d.symbols, p.values);
+    require_evaluable_items(*d.symbols, p.values);  // a later point may make an item undefined or impossible
+    require_possible_values(*d.symbols, p.values);
     p.solved = solve_at(d, p.values);
     p.derivation = &d;
     return p;

@@ -38,6 +38,7 @@ DOCUMENTS = [
     "docs/tutorial.md",
     "docs/commands.md",
     "docs/model-format.md",
+    "docs/scenario-format.md",
     "docs/simulation.md",
     "docs/python-api.md",
     "docs/cpp-api.md",

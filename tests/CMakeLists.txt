@@ -44,7 +44,7 @@ add_executable(eomc_tests
   models/test_tram.cpp
   commands/test_simulate_files.cpp)
 target_link_libraries(eomc_tests PRIVATE eomc_generator eomc_runtime eomc_model_tractor GTest::gtest_main nlohmann_json::nlohmann_json)
-target_include_directories(eomc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_include_directories(eomc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support ${CMAKE_CURRENT_SOURCE_DIR})  # and "bench/..."
 target_compile_definitions(eomc_tests PRIVATE
   EOMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   EOMC_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

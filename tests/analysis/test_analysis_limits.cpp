@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <limits>
 
+#include <fmt/format.h>
+
 #include "analysis/scenario.hpp"
 #include "analysis/simulation.hpp"
 #include "model/load_model.hpp"

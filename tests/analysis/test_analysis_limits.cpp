@@ -98,7 +98,7 @@ TEST(ScenarioLimits, RoadHarmonicsAreBoundedAndTheRoadFileMustExist) {
     return std::string("accepted");
   };
   EXPECT_EQ(refused("file = \"road.toml\"\nspeed = 10\nharmonics = 2000000000\n"),
-            ":8:13: error: harmonics is 2000000000; a road may have at most 100000");
+            ":8:1: error: harmonics is 2000000000; a road may have at most 100000");
   // 20000 harmonics over 1000 steps: 2e7 evaluations, accepted; 100000 over 1e5 steps: 1e10, refused.
   EXPECT_EQ(refused("file = \"road.toml\"\nspeed = 10\nharmonics = 20000\n"), "accepted");
   std::string path = write_file(dir / "long.toml", "[scenario]\nduration = 100\nstep = 0.001\n\n[road]\nfile = \"road.toml\"\nspeed = 10\nharmonics = 100000\n");
@@ -106,7 +106,7 @@ TEST(ScenarioLimits, RoadHarmonicsAreBoundedAndTheRoadFileMustExist) {
     eomc::load_scenario(path, qc);
     ADD_FAILURE() << "accepted";
   } catch (const eomc::ModelError& e) {
-    EXPECT_NE(e.diagnostic().find(":8:13: error: 100000 harmonics over 100000 steps are 1e+10 harmonic evaluations per wheel; at most 1e+09"),
+    EXPECT_NE(e.diagnostic().find(":8:1: error: 100000 harmonics over 100000 steps are 1e+10 harmonic evaluations per wheel; at most 1e+09"),
               std::string::npos)
         << e.diagnostic();
   }
@@ -155,9 +155,9 @@ TEST(FrequencyLimits, PointsAreBetweenTwoAndTheLimit) {
 TEST(FrequencyLimits, APsdThatOverflowsIsRefusedAndWritesNothing) {
   auto dir = scratch_dir("limits-psd-inf");
   const std::string qc = data_path("models/quarter_car.toml");
-  // A PSD table of 1e300 m^3: its response spectra overflow to infinity.
-  std::string road = write_file(dir / "road.toml", "[road]\npsd = [[0.01, 1e300], [10, 1e300]]\n[wheels]\nzr = { track = \"left\", distance = 0 }\n");
-  CliResult r = run({"psd", qc, road, "--speed", "10", "--output", "zs", "-o", (dir / "out").string()});
+  // A PSD table of 1e300 m^3 at 1e-9 m/s: the temporal road PSD G(n)/v is past the largest double.
+  std::string road = write_file(dir / "road.toml", "[road]\npsd = [[0.01, 1e300], [1e12, 1e300]]\n[wheels]\nzr = { track = \"left\", distance = 0 }\n");
+  CliResult r = run({"psd", qc, road, "--speed", "1e-9", "--output", "zs", "-o", (dir / "out").string()});
   EXPECT_EQ(r.code, eomc::exit_run_failed) << r.err;
   EXPECT_NE(r.err.find(road + ": error: the PSD of output 'zs' is not finite at"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));

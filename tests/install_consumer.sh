@@ -110,7 +110,7 @@ int main() {
   p.x0 = Eigen::Vector2d(0.1, 0);
   p.t1 = 0.2;
   eomc::rt::NonlinearOptions o;
-  o.method = eomc::rt::NonlinearMethod::cvode;
+  o.method = eomc::rt::Method::cvode;
   auto r = eomc::rt::simulate_nonlinear(m, p, o);
   if (r.status != eomc::rt::NonlinearStatus::ok || r.events.empty()) return 1;
   const double want = std::sqrt(2 * 0.1 / 9.81);

@@ -20,6 +20,10 @@
 
 namespace eomc::rt {
 
+// The nonlinear runs take rt::Method (simulation.hpp) like the linear ones; the earlier name
+// stays for applications written against it.
+using NonlinearMethod = Method;
+
 struct NonlinearProblem {
   InputFunction inputs;             // u(t), size model.n_inputs(); empty: u = 0
   std::vector<double> breakpoints;  // times where u kinks: dopri5 and CVODE restart there

@@ -93,10 +93,14 @@ def test_exception_hierarchy_and_bad_arguments(paths, tmp_path):
         eomc.simulate(paths["quarter_car"], scenario, step=-1)
     assert isinstance(e.value, eomc.UsageError) and e.value.exit_code == 1
     assert "--step" in str(e.value) and "got -1" in str(e.value)
-    # An explicit method beyond its stability limit: rk4 at 0.1 s on a tyre mode of about 10 Hz.
+    # An explicit method beyond its stability limit: rk4 at 0.1 s on the wheel-hop mode of
+    # sqrt((ks + kt) / mu) = 66 rad/s (limit 2.83 / 66 = 0.043 s), from a displaced wheel.
+    unstable = tmp_path / "unstable.toml"
+    unstable.write_text('[scenario]\nduration = 20\nstep = 0.001\noutputs = ["zs"]\n\n[initial]\nzu = 0.01\n')
     with pytest.raises(eomc.SimulationError) as s:
-        eomc.simulate(paths["quarter_car"], scenario, method="rk4", step=0.1)
-    assert s.value.exit_code == 6 and s.value.file == str(scenario)
+        eomc.simulate(paths["quarter_car"], unstable, method="rk4", step=0.1)
+    assert s.value.exit_code == 6 and s.value.file == str(unstable)
+    assert s.value.time is not None and 0 < s.value.time <= 20
 
 
 def test_numpy_scalars_and_paths_in_set(paths):

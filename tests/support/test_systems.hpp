@@ -4,10 +4,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ostream>
 
 #include <Eigen/Dense>
 
 #include "eomc/nonlinear_model.hpp"
+#include "eomc/simulation.hpp"
+
+namespace eomc::rt {
+// Parameterized tests over methods print the method's name, not its bytes.
+inline void PrintTo(Method m, std::ostream* os) { *os << method_name(m); }
+}  // namespace eomc::rt
 
 namespace eomc::testing {
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "eomc/force_law_model.hpp"
+#include "test_systems.hpp"
 
 namespace eomc::testing {
 

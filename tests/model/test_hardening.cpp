@@ -19,17 +19,6 @@ namespace {
 
 using namespace eomc::testing;
 
-// "line:col" (1-based) of the first occurrence of `what` in `text`, `offset` columns into it.
-std::string line_col(const std::string& text, const std::string& what, int offset = 0) {
-  size_t pos = text.find(what);
-  EXPECT_NE(pos, std::string::npos) << what;
-  if (pos == std::string::npos) return "?";
-  int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
-  size_t line_start = text.rfind('\n', pos);
-  int col = static_cast<int>(pos - (line_start == std::string::npos ? 0 : line_start + 1)) + 1;
-  return fmt::format("{}:{}", line, col + offset);
-}
-
 std::string quarter_car() { return read_file(data_path("models/quarter_car.toml")); }
 
 std::string replaced(std::string text, const std::string& what, const std::string& with) {

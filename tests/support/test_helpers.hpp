@@ -1,6 +1,7 @@
 // Shared helpers for eomc's tests: running the CLI in-process and writing scratch model files.
 #pragma once
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -8,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
 #include <ginac/ginac.h>
 #include <gtest/gtest.h>
 
@@ -99,6 +101,17 @@ inline std::string line_starting(const std::string& text, const std::string& pre
   size_t at = text.find(prefix, from);
   while (at != std::string::npos && at > 0 && text[at - 1] != '\n') at = text.find(prefix, at + 1);
   return at == std::string::npos ? std::string() : text.substr(at, text.find('\n', at) - at);
+}
+
+// "line:col" (1-based) of the first occurrence of `what` in `text`, `offset` columns into it.
+inline std::string line_col(const std::string& text, const std::string& what, int offset = 0) {
+  size_t pos = text.find(what);
+  EXPECT_NE(pos, std::string::npos) << what;
+  if (pos == std::string::npos) return "?";
+  int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
+  size_t line_start = text.rfind('\n', pos);
+  int col = static_cast<int>(pos - (line_start == std::string::npos ? 0 : line_start + 1)) + 1;
+  return fmt::format("{}:{}", line, col + offset);
 }
 
 inline std::string data_path(const std::string& rel) { return std::string(EOMC_TEST_DATA) + "/" + rel; }

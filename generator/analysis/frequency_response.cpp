@@ -141,12 +141,13 @@ std::vector<double> checked_grid(double from, double to, int points, bool log) {
   return rt::frequency_grid(from, to, points, log);
 }
 
-std::vector<FrfCase> run_frf(const FrfRequest& req, std::ostream& err) {
+FrfRun run_frf(const FrfRequest& req, std::ostream& err) {
   std::vector<double> grid = checked_grid(req.from, req.to, req.points, req.log);
-  Model base = load_model(req.model_path);
+  FrfRun run{load_model(req.model_path), {}};
+  const Model& base = run.model;
   const auto cases = parameter_cases(req.scenario_path, base, req.overrides);
   if (req.skip_check) err << "eomc: warning: --skip-check: the two routes were not compared\n";
-  std::vector<FrfCase> out;
+  std::vector<FrfCase>& out = run.cases;
   for (const auto& [name, overrides] : cases) {
     Derivation d = derive_model(base, overrides);
     if (!req.skip_check) require_identical_routes(d, 2);
@@ -168,7 +169,7 @@ std::vector<FrfCase> run_frf(const FrfRequest& req, std::ostream& err) {
       }
     out.push_back(std::move(c));
   }
-  return out;
+  return run;
 }
 
 }  // namespace eomc

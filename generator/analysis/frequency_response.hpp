@@ -57,7 +57,12 @@ struct FrfCase {
 };
 
 // Per scenario case (or once): derived, checked unless skipped, evaluated on the grid. A
-// singular frequency is named on `err` with the nearest natural frequency.
-std::vector<FrfCase> run_frf(const FrfRequest& req, std::ostream& err);
+// singular frequency is named on `err` with the nearest natural frequency. `model` is the
+// model file as loaded, for the callers' file names and titles.
+struct FrfRun {
+  Model model;
+  std::vector<FrfCase> cases;
+};
+FrfRun run_frf(const FrfRequest& req, std::ostream& err);
 
 }  // namespace eomc

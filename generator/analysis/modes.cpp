@@ -50,11 +50,11 @@ ModesReport analyse_modes(const Derivation& d, const SolvedSystem& solved, const
   return r;
 }
 
-std::vector<ModesReport> run_modes(const ModesRequest& req, std::ostream& err) {
-  Model base = load_model(req.model_path);
+ModesRun run_modes(const ModesRequest& req, std::ostream& err) {
+  ModesRun run{load_model(req.model_path), {}};
+  const Model& base = run.model;
   const auto cases = parameter_cases(req.scenario_path, base, req.overrides);
   if (req.skip_check) err << "eomc: warning: --skip-check: the two routes were not compared\n";
-  std::vector<ModesReport> reports;
   for (const auto& [name, overrides] : cases) {
     Derivation d = derive_model(base, overrides);
     std::ostringstream warnings;
@@ -63,9 +63,9 @@ std::vector<ModesReport> run_modes(const ModesRequest& req, std::ostream& err) {
     if (!req.skip_check) require_identical_routes(d, 2);
     ModesReport r = analyse_modes(d, req.zero_tolerance);
     r.case_name = name;
-    reports.push_back(std::move(r));
+    run.cases.push_back(std::move(r));
   }
-  return reports;
+  return run;
 }
 
 }  // namespace eomc

@@ -36,6 +36,11 @@ ModesReport analyse_modes(const Derivation& d, const SolvedSystem& solved, const
 
 // Every case of the request's scenario (or one unnamed case without one): derived, checked by
 // both routes unless skipped, analysed. Sanity warnings and the skip-check warning go to `err`.
-std::vector<ModesReport> run_modes(const ModesRequest& req, std::ostream& err);
+// `model` is the model file as loaded, for the callers' tables and files.
+struct ModesRun {
+  Model model;
+  std::vector<ModesReport> cases;
+};
+ModesRun run_modes(const ModesRequest& req, std::ostream& err);
 
 }  // namespace eomc

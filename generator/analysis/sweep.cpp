@@ -67,7 +67,9 @@ SweepResult run_sweep(const SweepRequest& req, std::ostream& err) {
   if (req.axes.empty()) throw usage_error("--sweep", "no parameter to sweep");
   if (req.modes < 1) throw usage_error("--sweep-modes", "at least one frequency per point");
   const int n = req.axes.front().points;
-  Model base = load_model(req.model_path);
+  SweepResult result;
+  result.model = load_model(req.model_path);
+  const Model& base = result.model;
   for (const auto& a : req.axes) {
     if (a.points != n)
       throw usage_error("--sweep", fmt::format("swept parameters advance together: '{}' has {} points, '{}' has {}", a.name, a.points,
@@ -78,7 +80,6 @@ SweepResult run_sweep(const SweepRequest& req, std::ostream& err) {
   if (req.skip_check) err << "eomc: warning: --skip-check: the two routes were not compared\n";
 
   const Ranks& ranks = Ranks::world();
-  SweepResult result;
   result.points.resize(static_cast<size_t>(n));
   TopologyCache cache(base, !req.skip_check);
   std::optional<ModelError> failure;

@@ -9,6 +9,8 @@
 
 #include <ginac/ginac.h>
 
+#include "model/model_ir.hpp"
+
 namespace eomc {
 
 // One swept parameter: NAME=FROM:TO:N, N equally spaced values from FROM to TO inclusive.
@@ -40,6 +42,7 @@ struct SweepPoint {
 };
 
 struct SweepResult {
+  Model model;                     // the model file as loaded, for the callers' files
   std::vector<SweepPoint> points;  // in point order (every point on rank 0; this rank's elsewhere)
   size_t topologies = 0;           // derivations made (on this rank)
   double seconds = 0;              // spent on this rank's points

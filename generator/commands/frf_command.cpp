@@ -9,7 +9,6 @@
 #include "analysis/frequency_response.hpp"
 #include "commands/subcommands.hpp"
 #include "eomc/svg_plot.hpp"
-#include "model/load_model.hpp"
 #include "model/model_error.hpp"
 #include "output/output_files.hpp"
 #include "output/print_equations.hpp"
@@ -118,8 +117,9 @@ struct FrfOptions {
 int frf_command(const FrfOptions& o, std::ostream& out, std::ostream& err) {
   FrfRequest req = o.request;
   req.overrides = parse_overrides(o.sets);
-  const std::vector<FrfCase> cases = run_frf(req, err);
-  const Model base = load_model(req.model_path);
+  const FrfRun run = run_frf(req, err);
+  const Model& base = run.model;
+  const std::vector<FrfCase>& cases = run.cases;
   const std::filesystem::path dir = o.output_dir.empty() ? default_output_dir(req.model_path, "frf") : o.output_dir;
   std::vector<std::pair<std::filesystem::path, std::string>> files;
   std::string text;

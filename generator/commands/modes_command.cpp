@@ -10,7 +10,6 @@
 #include "analysis/modes.hpp"
 #include "commands/subcommands.hpp"
 #include "commands/sweep_command.hpp"
-#include "model/load_model.hpp"
 #include "model/model_error.hpp"
 #include "output/output_files.hpp"
 #include "output/print_equations.hpp"
@@ -135,12 +134,12 @@ int modes_command(const ModesOptions& o, std::ostream& out, std::ostream& err) {
     sweep.skip_check = req.skip_check;
     return sweep_command(sweep, o.output_dir.empty() ? default_output_dir(req.model_path) : o.output_dir, out, err);
   }
-  const std::vector<ModesReport> reports = run_modes(req, err);
-  const Model base = load_model(req.model_path);
+  const ModesRun run = run_modes(req, err);
+  const Model& base = run.model;
   std::string text;
   std::vector<std::pair<std::filesystem::path, std::string>> files;
   const std::filesystem::path dir = o.output_dir;
-  for (const ModesReport& r : reports) {
+  for (const ModesReport& r : run.cases) {
     text += format_modes(base, r) + "\n";
     std::string stem = r.case_name.empty() ? "modes" : "modes_" + r.case_name;
     files.push_back({dir / (stem + ".csv"), modes_csv(r)});

@@ -7,7 +7,6 @@
 
 #include "analysis/ranks.hpp"
 #include "eomc/svg_plot.hpp"
-#include "model/load_model.hpp"
 #include "model/model_error.hpp"
 #include "output/output_files.hpp"
 
@@ -68,7 +67,7 @@ int sweep_command(const SweepRequest& req, const std::string& output_dir, std::o
   }
   const Ranks& ranks = Ranks::world();
   if (!ranks.root()) return exit_ok;
-  const Model base = load_model(req.model_path);
+  const Model& base = r.model;
   const int n = static_cast<int>(r.points.size());
   std::filesystem::path dir = output_dir;
   write_files_atomically({{dir / "sweep.csv", sweep_csv(req, r.points)}, {dir / "sweep.svg", sweep_svg(req, base, r.points)}});

@@ -166,7 +166,27 @@ StaticEquilibrium static_equilibrium(const SymbolTable& sym, const LinearSystem&
   // exactly, so that a contact's zero preload is recognised as such.
   tensions(q, T, dT, false);
   const bool at_reference = (W + P * T).lpNorm<Eigen::Infinity>() == 0;
-  std::vector<bool> lifted_at_a_trial(m, false);  // for the diagnosis when Newton fails
+  // The diagnosis when there is no equilibrium, in the model's words and located at the gravity
+  // that loads it: the contacts lifted at some trial state, and when that is every contact,
+  // what gravity then moves freely.
+  std::vector<bool> lifted_at_a_trial(m, false);
+  const SourceLoc gravity_at = sym.model().gravity ? (*sym.model().gravity)[0].loc : SourceLoc{sym.model().file, 0, 0};
+  auto lifted_contacts = [&](bool& every) {
+    std::vector<std::string> lifted;
+    size_t contacts = 0;
+    for (size_t k = 0; k < m; ++k)
+      if (laws[k].kind == Kind::contact) {
+        ++contacts;
+        if (lifted_at_a_trial[k]) lifted.push_back(elements[k].name);
+      }
+    every = contacts > 0 && lifted.size() == contacts;
+    return lifted;
+  };
+  auto every_contact_lifts = [&](const std::vector<std::string>& lifted, const std::string& moved) {
+    return ModelError(gravity_at, fmt::format("no static equilibrium: every contact lifts ({}), so gravity moves {} freely: does gravity "
+                                              "point away from the contacts, or does a contact's elongation have the wrong sign "
+                                              "(positive = \"compression\")?", fmt::join(lifted, ", "), moved));
+  };
   for (st.iterations = 0; !at_reference && st.iterations < 60; ++st.iterations) {
     tensions(q, T, dT, st.iterations == 0);
     const Eigen::VectorXd e_trial = G * q;
@@ -200,19 +220,11 @@ StaticEquilibrium static_equilibrium(const SymbolTable& sym, const LinearSystem&
       std::vector<std::string> moved;
       for (Eigen::Index i = 0; i < kernel.rows(); ++i)
         if (kernel.row(i).lpNorm<Eigen::Infinity>() > 1e-9 && std::fabs(R(i)) > 1e-9 * scale) moved.push_back(sym.model().coordinates[static_cast<size_t>(i)].name);
-      std::vector<std::string> contacts, lifted;
-      for (size_t k = 0; k < m; ++k)
-        if (laws[k].kind == Kind::contact) {
-          contacts.push_back(elements[k].name);
-          if (lifted_at_a_trial[k]) lifted.push_back(elements[k].name);
-        }
-      const SourceLoc at = sym.model().gravity ? (*sym.model().gravity)[0].loc : SourceLoc{sym.model().file, 0, 0};
+      bool every = false;
+      const std::vector<std::string> lifted = lifted_contacts(every);
       const std::string what = moved.empty() ? std::string("the model") : fmt::format("{}", fmt::join(moved, ", "));
-      if (!contacts.empty() && lifted.size() == contacts.size())
-        throw ModelError(at, fmt::format("no static equilibrium: every contact lifts ({}), so gravity moves {} freely: does gravity "
-                                         "point away from the contacts, or does a contact's elongation have the wrong sign (positive "
-                                         "= \"compression\")?", fmt::join(lifted, ", "), what));
-      throw ModelError(at, fmt::format("no static equilibrium: gravity or a spring's force moves {} and nothing holds {} (a body with no "
+      if (every) throw every_contact_lifts(lifted, what);
+      throw ModelError(gravity_at, fmt::format("no static equilibrium: gravity or a spring's force moves {} and nothing holds {} (a body with no "
                                        "support in that direction)", what, moved.size() == 1 ? "it" : "them"));
     }
     q += dq;
@@ -224,20 +236,12 @@ StaticEquilibrium static_equilibrium(const SymbolTable& sym, const LinearSystem&
   if (!(R.lpNorm<Eigen::Infinity>() <= 1e-8 * scale)) {
     // Said in the model's words: which contacts lift at the last trial state, which coordinate
     // is out of balance, located at the gravity that loads it.
-    std::vector<std::string> contacts, lifted;
-    for (size_t k = 0; k < m; ++k)
-      if (laws[k].kind == Kind::contact) {
-        contacts.push_back(elements[k].name);
-        if (lifted_at_a_trial[k]) lifted.push_back(elements[k].name);
-      }
+    bool every = false;
+    const std::vector<std::string> lifted = lifted_contacts(every);
     Eigen::Index worst = 0;
     R.cwiseAbs().maxCoeff(&worst);
-    const SourceLoc at = sym.model().gravity ? (*sym.model().gravity)[0].loc : SourceLoc{sym.model().file, 0, 0};
-    if (!contacts.empty() && lifted.size() == contacts.size())
-      throw ModelError(at, fmt::format("no static equilibrium: every contact lifts ({}), so gravity moves {} freely: does gravity point "
-                                       "away from the contacts, or does a contact's elongation have the wrong sign (positive = "
-                                       "\"compression\")?", fmt::join(lifted, ", "), sym.model().coordinates[static_cast<size_t>(worst)].name));
-    throw ModelError(at, fmt::format("no static equilibrium: the forces on '{}' stay out of balance by {:.3g} after {} Newton iterations{}",
+    if (every) throw every_contact_lifts(lifted, sym.model().coordinates[static_cast<size_t>(worst)].name);
+    throw ModelError(gravity_at, fmt::format("no static equilibrium: the forces on '{}' stay out of balance by {:.3g} after {} Newton iterations{}",
                                      sym.model().coordinates[static_cast<size_t>(worst)].name, R.cwiseAbs().maxCoeff(), st.iterations,
                                      lifted.empty() ? std::string()
                                                     : fmt::format(" (lifted at a trial state: {})", fmt::join(lifted, ", "))));

@@ -23,26 +23,27 @@ endfunction()
 # symbol table: one GiNaC symbol per parameter, coordinate, input and interaction force.
 eomc_stage(model
   SOURCES model_error.cpp source_file.cpp load_model.cpp read_symbol_tables.cpp read_bodies.cpp read_elements.cpp read_force_laws.cpp
-          read_joints_and_loads.cpp condition_syntax.cpp conditions.cpp symbols.cpp expression_parser.cpp
+          read_joints_and_loads.cpp read_multibody.cpp condition_syntax.cpp conditions.cpp symbols.cpp expression_parser.cpp
           special_functions.cpp evaluate.cpp beam_sections.cpp
   PUBLIC_LIBS eomc_runtime PkgConfig::GINAC fmt::fmt tomlplusplus::tomlplusplus)
 
 # The equations: kinematics, the Lagrange and Newton-Euler routes, bonds, exact solution.
 eomc_stage(derive
   SOURCES linear_form.cpp system_columns.cpp kinematics.cpp lagrange_route.cpp newton_euler_route.cpp newton_euler_elements.cpp bonds.cpp force_laws.cpp gauss_jordan.cpp
-          solve.cpp pipeline.cpp
+          solve.cpp multibody_kinematics.cpp multibody_trig.cpp multibody_lagrange.cpp multibody_newton_euler.cpp multibody_derivation.cpp
+          pipeline.cpp
   BELOW model
   PUBLIC_LIBS Eigen3::Eigen)
 
 # The proofs: the two routes compared entry by entry, the bond congruences.
 eomc_stage(check
-  SOURCES route_check.cpp check_derivation.cpp zero_modes.cpp sanity_checks.cpp
+  SOURCES route_check.cpp check_derivation.cpp zero_modes.cpp sanity_checks.cpp multibody_check.cpp
   BELOW derive)
 
 # What leaves the generator: printed equations and bonds, emitted C++, output files.
 eomc_stage(output
   SOURCES output_files.cpp print_equations.cpp print_bonds.cpp emit_cpp.cpp emit_force_laws.cpp emit_python.cpp program_compiler.cpp
-          model_program.cpp canonical_order.cpp
+          model_program.cpp canonical_order.cpp print_multibody.cpp
   BELOW check)
 
 # What a user asks of a derived model, with no command line and no file writing: scenario and

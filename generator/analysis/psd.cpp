@@ -39,6 +39,7 @@ PsdRun run_psd(const PsdRequest& req, std::ostream& err) {
   for (const auto& c : run.comfort)
     if (std::find(outputs.begin(), outputs.end(), c.output) == outputs.end()) outputs.push_back(c.output);
   Derivation d = derive_model_file(req.model_path, req.overrides);
+  require_small_motion(d, "psd");
   if (req.skip_check) err << "eomc: warning: --skip-check: the two routes were not compared\n";
   else require_identical_routes(d, 2);
   run.road = load_road(req.road_path, *d.model, *d.symbols);

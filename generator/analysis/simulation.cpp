@@ -147,6 +147,7 @@ std::vector<CaseRun> run_scenario(const SimulateRequest& req, const Model& base,
   for (const ScenarioCase& c : sc.cases) {
     if (!req.only_case.empty() && c.name != req.only_case) continue;
     Derivation d = derive_model(base, case_overrides(req, c));
+    require_small_motion(d, "simulate");
     std::ostringstream warnings;
     report_sanity_warnings(d, warnings);
     if (!warnings.str().empty()) err << fmt::format("eomc simulate [{}]:\n", c.name) << warnings.str();

@@ -69,6 +69,7 @@ std::vector<StaticsRow> statics_rows(const Derivation& d, const Equilibrium& eq)
 
 StaticsReport run_statics(const StaticsRequest& req, std::ostream& err) {
   Derivation d = derive_model_file(req.model_path, req.overrides);
+  require_small_motion(d, "statics");
   report_sanity_warnings(d, err);  // an unstable equilibrium (K indefinite about it), undefined tangents, neutral directions
   if (req.skip_check) err << "eomc: warning: --skip-check: the two routes were not compared\n";
   else require_identical_routes(d);

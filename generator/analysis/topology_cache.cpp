@@ -33,6 +33,7 @@ EvaluatedPoint TopologyCache::evaluate(const std::map<std::string, GiNaC::numeri
   auto it = by_topology_.find(key);
   if (it == by_topology_.end()) {
     auto d = std::make_unique<Derivation>(derive_model(base_, overrides));
+    require_small_motion(*d, "sweep and study");
     if (check_) require_identical_routes(*d, 2);
     p.derivation = d.get();
     p.values = d->symbols->parameter_values();

@@ -8,6 +8,7 @@
 namespace eomc {
 
 CheckReport check(const Derivation& d, int points) {
+  require_small_motion(d, "check (small motion)");
   // With gravity or force laws, the routes' own systems: the weights and the lever arms of the
   // tensions are compared there (the linearization is one function applied to both).
   if (d.nonlinear) return check_routes(*d.symbols, *d.kinematics, d.energies, d.nonlinear->lagrange, d.nonlinear->newton, points);
@@ -39,8 +40,13 @@ bool check_bonds(const Derivation& d, std::string& report) {
   return differ.empty();
 }
 
+MultibodyCheckReport check_multibody(const Derivation& d, int points) {
+  if (!d.multibody) internal_bug("check_multibody on a small-motion model");
+  return check_multibody_routes(*d.symbols, *d.multibody->trig, d.multibody->lagrange, d.multibody->newton.system, points);
+}
+
 void require_identical_routes(const Derivation& d, int points) {
-  if (!check(d, points).identical())
+  if (d.multibody ? !check_multibody(d, points).identical() : !check(d, points).identical())
     throw ModelError({d.model->file, 0, 0}, "the two routes disagree; run 'eomc check " + d.model->file + "' for the report",
                      exit_check_failed);
 }

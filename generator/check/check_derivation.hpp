@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "check/multibody_check.hpp"
 #include "check/route_check.hpp"
 #include "derive/pipeline.hpp"
 
@@ -11,6 +12,8 @@ namespace eomc {
 
 // The two-route check of a derivation.
 CheckReport check(const Derivation& d, int points = 3);
+// The same for a large-motion model.
+MultibodyCheckReport check_multibody(const Derivation& d, int points = 2);
 
 // For a model with bonds: W^T E W, W^T D W, W^T U W and W^T F (eq 3.1) compared with the
 // generalized Lagrange matrices; `report` is a few lines for 'eomc check'. True when all agree.

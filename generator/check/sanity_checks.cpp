@@ -145,6 +145,7 @@ std::vector<SanityWarning> sanity_checks(const Derivation& d, double zero_tolera
 namespace eomc {
 
 void report_sanity_warnings(const Derivation& d, std::ostream& err, double zero_tolerance) {
+  if (d.multibody) return;  // the checks read the linear system
   for (const auto& w : sanity_checks(d, zero_tolerance)) err << w.diagnostic() << "\n";
 }
 

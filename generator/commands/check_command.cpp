@@ -24,6 +24,11 @@ struct CheckOptions {
 // The check report goes to `out`.
 int check_command(const CheckOptions& o, std::ostream& out, std::ostream& err) {
   Derivation d = derive_model_file(o.model_path, parse_overrides(o.sets));
+  if (d.multibody) {
+    MultibodyCheckReport r = check_multibody(d, o.points);
+    out << format_multibody_report(*d.model, r) << std::flush;
+    return r.identical() ? exit_ok : exit_check_failed;
+  }
   report_sanity_warnings(d, err);
   CheckReport r = check(d, o.points);
   out << format_check_report(*d.model, r);

@@ -26,6 +26,7 @@ struct EmitOptions {
 
 int emit_command(const EmitOptions& o, std::ostream& out, std::ostream& err) {
   Derivation d = derive_model_file(o.model_path);
+  require_small_motion(d, "emit");
   report_sanity_warnings(d, err);
   if (o.skip_check)
     err << "eomc: warning: --skip-check: the Lagrange and Newton-Euler routes were not compared; these equations are unverified\n";

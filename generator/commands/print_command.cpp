@@ -9,6 +9,7 @@
 #include "check/sanity_checks.hpp"
 #include "commands/subcommands.hpp"
 #include "derive/pipeline.hpp"
+#include "output/print_multibody.hpp"
 #include "derive/solve.hpp"
 #include "model/model_error.hpp"
 #include "output/output_files.hpp"
@@ -33,6 +34,13 @@ std::string render(const PrintOptions& o, std::ostream& err) {
     err << "eomc: warning: --skip-check: the Lagrange and Newton-Euler routes were not compared; these equations are unverified\n";
   else
     require_identical_routes(d, 3);
+  if (d.multibody) {
+    if (o.forces) throw unsupported({d.model->file, 0, 0}, "--forces for a large-motion model (its joint reactions are outputs of simulate)");
+    if (o.format == "appendix-c") return multibody_listing(*d.model, *d.multibody);
+    if (o.format == "latex") return multibody_latex(*d.model, *d.multibody);
+    if (o.format == "markdown") return multibody_markdown(*d.model, *d.multibody);
+    if (o.format == "json") return multibody_json(*d.model, *d.multibody);
+  }
   if (o.forces) {
     if (!d.newton.full_system)
       throw unsupported({d.model->file, 0, 0}, "--forces for a model with massless coordinates, springs without points or bonds");

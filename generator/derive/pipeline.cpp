@@ -8,6 +8,8 @@
 #include "model/load_model.hpp"
 #include "model/model_error.hpp"
 
+#include <fmt/format.h>
+
 
 namespace eomc {
 
@@ -25,6 +27,10 @@ Derivation derive_model(Model model, const std::map<std::string, GiNaC::numeric>
   require_possible_values(*d.symbols, d.symbols->parameter_values());
   require_valid_beam_sections(*d.symbols, d.symbols->parameter_values());
   d.kinematics = std::make_unique<Kinematics>(*d.symbols);
+  if (d.model->large_motion) {
+    d.multibody = derive_multibody(*d.symbols, *d.kinematics);
+    return d;
+  }
   d.energies = lagrange_energies(*d.symbols, *d.kinematics);
   d.lagrange = lagrange_equations(*d.symbols, d.energies);
   const bool nonlinear = d.symbols->has_gravity() || d.symbols->has_nonlinear_elements();
@@ -47,6 +53,13 @@ Derivation derive_model(Model model, const std::map<std::string, GiNaC::numeric>
   d.solved = solve_accelerations(d.lagrange, *d.model, d.symbols->parameter_values());
   if (!nonlinear) d.newton = derive_newton_euler(*d.symbols, *d.kinematics);
   return d;
+}
+
+void require_small_motion(const Derivation& d, const char* command) {
+  if (d.multibody)
+    throw ModelError({d.model->file, 1, 1},
+                     fmt::format("'{}' works on small-motion models; '{}' is a large-motion model (check, print and simulate take it)",
+                                 command, d.model->name), exit_unsupported);
 }
 
 Derivation derive_model_file(const std::string& path, const std::map<std::string, GiNaC::numeric>& overrides) {

@@ -10,6 +10,7 @@
 #include "derive/kinematics.hpp"
 #include "derive/lagrange_route.hpp"
 #include "derive/linear_system.hpp"
+#include "derive/multibody_derivation.hpp"
 #include "derive/newton_euler_route.hpp"
 #include "model/model_ir.hpp"
 #include "model/symbols.hpp"
@@ -42,7 +43,13 @@ struct Derivation {
   // The system at the model's parameter values, solved for the accelerations. Solving is
   // part of deriving: a model whose mass matrix is singular is rejected by every command.
   SolvedSystem solved;
+  // A large-motion model ([model] motion = "large"): its routes and equations M(q) q'' = f.
+  // The small-motion members above are then empty; commands that need them refuse the model.
+  std::unique_ptr<MultibodyDerivation> multibody;
 };
+
+// Refuses a large-motion model in a command that works on the linear system only.
+void require_small_motion(const Derivation& d, const char* command);
 
 // Runs both routes on a model file. Throws ModelError on a user's mistake. `overrides`
 // replaces parameter values (exact) before anything is evaluated.

@@ -78,16 +78,18 @@ ModelBuilder::ModelBuilder(const toml::table& doc, const std::string& file, int 
 
 Model ModelBuilder::build() {
   r_.only_keys(doc_, {"model", "parameters", "derived", "coordinates", "inputs", "bodies",
-                      "elements", "connections", "loads", "bonds", "amend"},
+                      "elements", "connections", "loads", "bonds", "amend", "ground", "joints"},
                "the model file");
   read_header();
   read_parameters();
   read_derived();
   read_coordinates();
   read_inputs();
+  read_ground();
   read_bodies();
   read_elements();
   read_connections();
+  read_joints();
   read_loads();
   read_bonds();
   read_amendments();
@@ -143,7 +145,7 @@ void ModelBuilder::read_header() {
   const toml::node* n = doc_.get("model");
   if (!n) r_.fail(file_loc(), "missing [model] table");
   const auto& t = r_.table_of(*n, "[model]");
-  r_.only_keys(t, {"name", "title", "units", "length_unit", "extends", "gravity"}, "[model]");
+  r_.only_keys(t, {"name", "title", "units", "length_unit", "extends", "gravity", "motion", "plane"}, "[model]");
   if (const toml::node* ex = t.get("extends")) extend(r_.string_of(*ex, "[model] extends"), r_.loc(*ex));
   m_.name = r_.string_of(r_.need(t, "name", "[model]", r_.loc(*n)), "model name");
   if (const toml::node* g = t.get("gravity")) m_.gravity = r_.vec3_of(*g, "[model] gravity");
@@ -152,6 +154,7 @@ void ModelBuilder::read_header() {
   if (t.get("title")) m_.title = r_.opt_string(t, "title", "[model]");
   if (t.get("units")) m_.units = r_.opt_string(t, "units", "[model]");
   if (t.get("length_unit")) m_.length_unit = r_.opt_string(t, "length_unit", "[model]");
+  read_motion(t);
   if (const toml::node* lu = t.get("length_unit")) {
     static const char* known[] = {"m", "cm", "mm", "ft", "in"};
     if (std::find(std::begin(known), std::end(known), m_.length_unit) == std::end(known))

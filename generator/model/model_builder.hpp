@@ -52,6 +52,15 @@ class ModelBuilder {
   void read_amendments();
   void check_switches();
 
+  // read_multibody.cpp: large motion's [model] motion and plane, [ground] points, [[joints]]
+  // (a tree: each body the child of one joint), and the keys small-motion bodies and springs
+  // have that large-motion ones must not.
+  void read_motion(const toml::table& header);
+  void read_ground();
+  void read_joints();
+  void check_joint_tree();
+  void check_ground_point(const PointRef& ref, const std::string& what);
+
   // read_joints_and_loads.cpp
   void read_connections();
   void read_loads();

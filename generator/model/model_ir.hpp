@@ -134,6 +134,9 @@ struct Spring {
   SourceLoc input_loc;
   std::optional<ExprText> deflection;  // explicit elongation before the input (else from points)
   std::optional<ForceLaw> law;         // nonlinear: the force law instead of Hooke's
+  // Large motion: the spring acts along the line between its ends; its tension is
+  // k (L - length) + c L' (length: the free length, default the reference distance).
+  std::optional<ExprText> free_length;
   // A contact element whose lift-off switches this spring off (a tyre's lateral springs carry
   // nothing while its vertical one has left the ground).
   std::optional<std::string> switched_by;
@@ -238,6 +241,28 @@ struct Bonds {
   SourceLoc loc;
 };
 
+// Large motion (`[model] motion = "large"`): a joint between a parent point and a child point
+// that coincide in the reference configuration (all coordinates zero). Each kind is a sequence of
+// elementary motions in the parent's axes, in the order of its coordinates: translations first,
+// then rotations about the joint point (each later axis carried by the earlier rotations).
+enum class JointKind { revolute, prismatic, cylindrical, universal, spherical, planar, free, fixed };
+const char* joint_kind_name(JointKind k);
+
+struct Joint {
+  std::string name;
+  JointKind kind = JointKind::revolute;
+  std::array<PointRef, 2> points;  // parent ("ground", "ground.E" or "body.point"), child
+  // Axes in the parent's axes: revolute, prismatic, cylindrical one; universal two; spherical
+  // and free the three of their Euler sequence; planar the plane's two axes and its normal.
+  std::vector<Vec3Text> axes;
+  std::vector<std::string> coordinates;  // one per elementary motion, in order
+  std::vector<SourceLoc> coordinate_locs;
+  std::string rotation;  // spherical, free: the Euler sequence ("ZYX": about Z, then Y', then X'')
+  // Planar chains: the rotation is measured from the ground axes, not from the parent's.
+  bool absolute = false;
+  SourceLoc loc;
+};
+
 struct Model {
   std::string file;
   std::string source_text;  // the bytes the model was read from (hashed into emitted code)
@@ -252,6 +277,11 @@ struct Model {
   std::vector<Connection> connections;
   std::vector<Load> loads;
   std::optional<Bonds> bonds;
+  // Large motion: bodies move by their joints' coordinates (finite rotations), M(q) q'' = f.
+  bool large_motion = false;
+  std::optional<Axis> plane_normal;   // [model] plane = "XY": planar, rotations about +Z
+  std::vector<Point> ground_points;   // [ground] points: fixed points a joint or spring may name
+  std::vector<Joint> joints;
   // [model] gravity: the acceleration of gravity in the model's axes and units. With it the
   // coordinates are measured from the unstressed reference and eomc finds the static equilibrium.
   std::optional<Vec3Text> gravity;

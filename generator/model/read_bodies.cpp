@@ -32,9 +32,18 @@ void ModelBuilder::read_bodies() {
     b.inertia = r_.vec3_of(r_.need(t, "inertia", where, b.loc), where + " inertia");
     if (const toml::node* ip = t.get("inertia_products"))
       b.inertia_products = r_.vec3_of(*ip, where + " inertia_products");
-    b.translation = r_.vec3_of(r_.need(t, "translation", where, b.loc), where + " translation");
-    b.rotation = r_.vec3_of(r_.need(t, "rotation", where, b.loc), where + " rotation");
-    if (const toml::node* pos = t.get("position")) b.position = r_.vec3_of(*pos, where + " position");
+    if (m_.large_motion) {
+      // Its joint moves it: no linear motion of its own, and a reference position to move from.
+      for (const char* key : {"translation", "rotation"})
+        if (const toml::node* k = t.get(key))
+          r_.fail(r_.loc(*k), fmt::format("{}: '{}' is for small-motion models; in a large-motion model the body moves by its joint", where, key));
+      for (size_t i = 0; i < 3; ++i) b.translation[i] = b.rotation[i] = ExprText{"0", b.loc};
+      b.position = r_.vec3_of(r_.need(t, "position", where, b.loc), where + " position");
+    } else {
+      b.translation = r_.vec3_of(r_.need(t, "translation", where, b.loc), where + " translation");
+      b.rotation = r_.vec3_of(r_.need(t, "rotation", where, b.loc), where + " rotation");
+      if (const toml::node* pos = t.get("position")) b.position = r_.vec3_of(*pos, where + " position");
+    }
     if (const toml::node* pts = t.get("points")) {
       for (auto [k, v] : r_.ordered(r_.table_of(*pts, where + " points"))) {
         Point p;
@@ -52,7 +61,7 @@ void ModelBuilder::read_bodies() {
 }
 
 void ModelBuilder::check_point(const PointRef& ref, const std::string& what) {
-  if (ref.is_ground()) return;
+  if (ref.is_ground()) return check_ground_point(ref, what);
   const Body* b = m_.find_body(ref.body);
   if (!b) r_.fail(ref.loc, fmt::format("{}: unknown body '{}'", what, ref.body));
   if (!m_.find_point(ref)) r_.fail(ref.loc, fmt::format("{}: body '{}' has no point '{}'", what, ref.body, ref.point));

@@ -34,6 +34,9 @@ void ModelBuilder::read_elements() {
     if (e.negative->find_first_not_of(" \t") == std::string::npos)
       r_.fail(r_.loc(*neg), where + ": 'negative' must state the reason");
   }
+    if (m_.large_motion && kind != "spring")
+      r_.fail(r_.loc(*t.get("kind")), fmt::format("{}: a large-motion model's elements are springs along the line between their ends "
+                                                   "('{}' is a small-motion element)", where, kind));
     if (kind == "spring") e.kind = read_spring(t, where, e.loc);
     else if (kind == "beam") e.kind = read_beam(t, where, e.loc);
     else if (kind == "torsion") e.kind = read_torsion(t, where, e.loc);
@@ -44,8 +47,12 @@ void ModelBuilder::read_elements() {
 }
 
 Spring ModelBuilder::read_spring(const toml::table& t, const std::string& where, const SourceLoc& at) {
-  r_.only_keys(t, {"name", "kind", "when", "negative", "ends", "direction", "stiffness", "damping", "input", "deflection", "law", "switched_by"},
-               where);
+  if (m_.large_motion) {
+    r_.only_keys(t, {"name", "kind", "when", "negative", "ends", "stiffness", "damping", "length"}, where);
+  } else {
+    r_.only_keys(t, {"name", "kind", "when", "negative", "ends", "direction", "stiffness", "damping", "input", "deflection", "law", "switched_by"},
+                 where);
+  }
   Spring s;
   // Without ends the spring acts on its explicit deflection only (e.g. between massless
   // nodes); both routes then share that description.
@@ -62,6 +69,16 @@ Spring ModelBuilder::read_spring(const toml::table& t, const std::string& where,
     r_.fail(at, where + ": needs 'ends', or an explicit 'deflection'");
   } else {
     s.ends[0].body = s.ends[1].body = "ground";
+  }
+  if (m_.large_motion) {  // along the line between the ends, whatever its direction
+    if (!s.has_ends) r_.fail(at, where + ": a large-motion spring needs 'ends'");
+    for (const auto& end : s.ends)
+      if (end.is_ground() && end.point.empty())
+        r_.fail(end.loc, where + ": a large-motion spring's ground end is a named [ground] point (\"ground.NAME\")");
+    s.free_length = r_.opt_expr(t, "length", where);
+    s.stiffness = r_.expr_of(r_.need(t, "stiffness", where, at), where + " stiffness");
+    s.damping = r_.opt_expr(t, "damping", where);
+    return s;
   }
   if (s.has_ends || t.get("direction")) s.direction = r_.axis_of(r_.need(t, "direction", where, at), where + " direction");
   s.stiffness = r_.expr_of(r_.need(t, "stiffness", where, at), where + " stiffness");

@@ -62,6 +62,8 @@ void ModelBuilder::read_loads() {
     if (l.point.is_ground()) r_.fail(l.point.loc, where + ": a load on ground does no work");
     l.force = r_.vec3_of(r_.need(t, "force", where, l.loc), where + " force");
     if (const toml::node* mo = t.get("moment")) l.moment = r_.vec3_of(*mo, where + " moment");
+    if (const toml::node* d = t.get("displacement"); d && m_.large_motion)
+      r_.fail(r_.loc(*d), where + ": 'displacement' is for small-motion models (a large-motion load works through its point's motion)");
     if (const toml::node* d = t.get("displacement")) l.displacement = r_.vec3_of(*d, where + " displacement");
     m_.loads.push_back(std::move(l));
   }

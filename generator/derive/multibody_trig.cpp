@@ -1,0 +1,44 @@
+// Canonical forms of trigonometric polynomials.
+#include "derive/multibody_trig.hpp"
+
+namespace eomc {
+
+TrigForms::TrigForms(const SymbolTable& symbols, const std::vector<bool>& is_angle) : symbols_(symbols), is_angle_(is_angle) {
+  for (size_t i = 0; i < is_angle.size(); ++i) {
+    const std::string n = symbols.model().coordinates[i].name;
+    s_.emplace_back("s_" + n);
+    c_.emplace_back("c_" + n);
+    if (!is_angle[i]) continue;
+    to_sc_[GiNaC::sin(symbols.x(i))] = s_[i];
+    to_sc_[GiNaC::cos(symbols.x(i))] = c_[i];
+    from_sc_[s_[i]] = GiNaC::sin(symbols.x(i));
+    from_sc_[c_[i]] = GiNaC::cos(symbols.x(i));
+    squares_[GiNaC::pow(s_[i], 2)] = 1 - GiNaC::pow(c_[i], 2);
+  }
+}
+
+GiNaC::ex TrigForms::to_sc(const GiNaC::ex& e) const { return e.subs(to_sc_, GiNaC::subs_options::no_pattern); }
+
+GiNaC::ex TrigForms::from_sc(const GiNaC::ex& e) const { return e.subs(from_sc_, GiNaC::subs_options::no_pattern); }
+
+bool TrigForms::canonical(const GiNaC::ex& e, GiNaC::ex& out, size_t max_terms) const {
+  GiNaC::ex x = to_sc(e).expand();
+  for (int round = 0; round < 64; ++round) {
+    if (GiNaC::is_a<GiNaC::add>(x) && x.nops() > max_terms) return false;
+    // s^n -> s^(n-2) (1 - c^2): algebraic substitution matches the square inside higher powers.
+    GiNaC::ex y = x.subs(squares_, GiNaC::subs_options::algebraic).expand();
+    if (y.is_equal(x)) break;
+    x = y;
+  }
+  if (GiNaC::is_a<GiNaC::add>(x) && x.nops() > max_terms) return false;
+  out = x;
+  return true;
+}
+
+GiNaC::ex TrigForms::reduced(const GiNaC::ex& e) const {
+  GiNaC::ex c;
+  if (!canonical(e, c, 2000)) return e;
+  return from_sc(c);
+}
+
+}  // namespace eomc

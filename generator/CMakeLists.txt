@@ -30,7 +30,7 @@ eomc_stage(model
 # The equations: kinematics, the Lagrange and Newton-Euler routes, bonds, exact solution.
 eomc_stage(derive
   SOURCES linear_form.cpp system_columns.cpp kinematics.cpp lagrange_route.cpp newton_euler_route.cpp newton_euler_elements.cpp bonds.cpp force_laws.cpp gauss_jordan.cpp
-          solve.cpp multibody_kinematics.cpp multibody_trig.cpp multibody_lagrange.cpp multibody_newton_euler.cpp multibody_derivation.cpp
+          solve.cpp multibody_kinematics.cpp multibody_trig.cpp multibody_lagrange.cpp multibody_newton_euler.cpp multibody_derivation.cpp multibody_linearization.cpp
           pipeline.cpp
   BELOW model
   PUBLIC_LIBS Eigen3::Eigen)

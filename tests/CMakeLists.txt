@@ -14,6 +14,7 @@ add_executable(eomc_tests
   model/test_force_law_validation.cpp
   derive/test_small_models.cpp
   derive/test_force_laws.cpp
+  derive/test_multibody_routes.cpp
   check/test_route_check.cpp
   output/test_printers.cpp
   output/test_emit.cpp

@@ -150,7 +150,7 @@ FrfRun run_frf(const FrfRequest& req, std::ostream& err) {
   std::vector<FrfCase>& out = run.cases;
   for (const auto& [name, overrides] : cases) {
     Derivation d = derive_model(base, overrides);
-    require_small_motion(d, "frf");
+    require_linear_system(d);
     if (!req.skip_check) require_identical_routes(d, 2);
     FrfCase c;
     c.name = name;

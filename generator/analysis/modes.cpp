@@ -57,7 +57,7 @@ ModesRun run_modes(const ModesRequest& req, std::ostream& err) {
   if (req.skip_check) err << "eomc: warning: --skip-check: the two routes were not compared\n";
   for (const auto& [name, overrides] : cases) {
     Derivation d = derive_model(base, overrides);
-    require_small_motion(d, "modes");
+    require_linear_system(d);
     std::ostringstream warnings;
     report_sanity_warnings(d, warnings, req.zero_tolerance);
     if (!warnings.str().empty()) err << (name.empty() ? "" : fmt::format("eomc modes [{}]:\n", name)) << warnings.str();

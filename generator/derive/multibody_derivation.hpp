@@ -7,8 +7,10 @@
 #include "derive/multibody_equations.hpp"
 #include "derive/multibody_kinematics.hpp"
 #include "derive/multibody_lagrange.hpp"
+#include "derive/multibody_linearization.hpp"
 #include "derive/multibody_newton_euler.hpp"
 #include "derive/multibody_trig.hpp"
+#include "model/model_error.hpp"
 
 namespace eomc {
 
@@ -19,6 +21,8 @@ struct MultibodyDerivation {
   MultibodyNewtonEuler newton;
   MultibodyEnergy energy;
   MultibodyEquations equations;
+  MultibodyEquilibrium equilibrium;  // where the linear commands' system is taken
+  std::unique_ptr<ModelError> no_linearization;  // why there is none, when there is none
 };
 
 std::unique_ptr<MultibodyDerivation> derive_multibody(const SymbolTable& symbols, const Kinematics& bodies);

@@ -29,6 +29,16 @@ Derivation derive_model(Model model, const std::map<std::string, GiNaC::numeric>
   d.kinematics = std::make_unique<Kinematics>(*d.symbols);
   if (d.model->large_motion) {
     d.multibody = derive_multibody(*d.symbols, *d.kinematics);
+    // The linear commands (modes, frf) work on the linearization about the static equilibrium.
+    // Without one, check, print and simulate still work; the linear commands refuse the model.
+    const GiNaC::exmap values = d.symbols->parameter_values();
+    try {
+      d.multibody->equilibrium = multibody_equilibrium(*d.symbols, d.multibody->equations, values);
+      d.lagrange = multibody_linearization(*d.symbols, d.multibody->equations, d.multibody->equilibrium, values);
+      d.solved = solve_accelerations(d.lagrange, *d.model, values);
+    } catch (const ModelError& e) {
+      d.multibody->no_linearization = std::make_unique<ModelError>(e);
+    }
     return d;
   }
   d.energies = lagrange_energies(*d.symbols, *d.kinematics);
@@ -53,6 +63,10 @@ Derivation derive_model(Model model, const std::map<std::string, GiNaC::numeric>
   d.solved = solve_accelerations(d.lagrange, *d.model, d.symbols->parameter_values());
   if (!nonlinear) d.newton = derive_newton_euler(*d.symbols, *d.kinematics);
   return d;
+}
+
+void require_linear_system(const Derivation& d) {
+  if (d.multibody && d.multibody->no_linearization) throw *d.multibody->no_linearization;
 }
 
 void require_small_motion(const Derivation& d, const char* command) {

@@ -48,7 +48,10 @@ struct Derivation {
   std::unique_ptr<MultibodyDerivation> multibody;
 };
 
-// Refuses a large-motion model in a command that works on the linear system only.
+// Refuses a large-motion model whose linearization failed (no static equilibrium found), in a
+// command that works on the linear system.
+void require_linear_system(const Derivation& d);
+// Refuses a large-motion model in a command that works on small-motion models only.
 void require_small_motion(const Derivation& d, const char* command);
 
 // Runs both routes on a model file. Throws ModelError on a user's mistake. `overrides`

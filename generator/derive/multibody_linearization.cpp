@@ -1,0 +1,91 @@
+// Linearization of M(q) q'' = f about the static equilibrium.
+#include "derive/multibody_linearization.hpp"
+
+#include <cmath>
+
+#include <Eigen/Dense>
+#include <fmt/format.h>
+
+#include "model/model_error.hpp"
+
+namespace eomc {
+
+namespace {
+
+GiNaC::exmap at_rest(const MultibodyEquations& eq, const GiNaC::exmap& values, const std::vector<GiNaC::numeric>& q) {
+  GiNaC::exmap m = values;
+  for (size_t i = 0; i < eq.q.size(); ++i) {
+    m[eq.q[i]] = q[i];
+    m[eq.qd[i]] = 0;
+  }
+  for (const auto& u : eq.inputs) m[u] = 0;
+  return m;
+}
+
+GiNaC::ex value(const GiNaC::ex& e, const GiNaC::exmap& m) { return e.subs(m, GiNaC::subs_options::no_pattern); }
+
+double to_double(const GiNaC::ex& e) {
+  GiNaC::ex v = e.evalf();
+  if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real()) return NAN;
+  return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+}
+
+}  // namespace
+
+MultibodyEquilibrium multibody_equilibrium(const SymbolTable& sy, const MultibodyEquations& eq, const GiNaC::exmap& values) {
+  const size_t n = eq.q.size();
+  MultibodyEquilibrium e;
+  e.q.assign(n, 0);
+  bool zero = true;
+  for (size_t i = 0; i < n; ++i) zero = zero && value(eq.f(static_cast<unsigned>(i), 0), at_rest(eq, values, e.q)).is_zero();
+  if (zero) return e;
+  e.at_reference = false;
+  // Newton on f(q) = 0 with the exact Jacobian df/dq.
+  std::vector<std::vector<GiNaC::ex>> J(n, std::vector<GiNaC::ex>(n));
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < n; ++j) J[i][j] = eq.f(static_cast<unsigned>(i), 0).diff(eq.q[j]);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(static_cast<long>(n));
+  for (e.iterations = 1; e.iterations <= 50; ++e.iterations) {
+    std::vector<GiNaC::numeric> qn(n);
+    for (size_t i = 0; i < n; ++i) qn[i] = GiNaC::numeric(q(static_cast<long>(i)));
+    GiNaC::exmap m = at_rest(eq, values, qn);
+    Eigen::VectorXd f(static_cast<long>(n));
+    Eigen::MatrixXd A(static_cast<long>(n), static_cast<long>(n));
+    for (size_t i = 0; i < n; ++i) {
+      f(static_cast<long>(i)) = to_double(value(eq.f(static_cast<unsigned>(i), 0), m));
+      for (size_t j = 0; j < n; ++j) A(static_cast<long>(i), static_cast<long>(j)) = to_double(value(J[i][j], m));
+    }
+    Eigen::VectorXd step = A.fullPivLu().solve(-f);
+    if (!step.allFinite()) break;
+    q += step;
+    if (step.norm() <= 1e-13 * std::max(1.0, q.norm())) {
+      for (size_t i = 0; i < n; ++i) e.q[i] = GiNaC::numeric(q(static_cast<long>(i)));
+      return e;
+    }
+  }
+  const Model& model = sy.model();
+  SourceLoc at = model.gravity ? (*model.gravity)[0].loc : SourceLoc{model.file, 1, 1};
+  throw ModelError(at, fmt::format("no static equilibrium found by Newton's method from the reference configuration of '{}' "
+                                   "(the linearization that modes and frf use needs one)", model.name));
+}
+
+LinearSystem multibody_linearization(const SymbolTable& sy, const MultibodyEquations& eq, const MultibodyEquilibrium& at,
+                                     const GiNaC::exmap& values) {
+  const unsigned n = static_cast<unsigned>(eq.q.size());
+  LinearSystem s = zero_system("Lagrange (linearized)", eq.coordinate_names, {}, eq.input_names);
+  GiNaC::exmap m = at_rest(eq, values, at.q);
+  auto entry = [&](const GiNaC::ex& e) { return at.at_reference ? value(e, m) : value(e, m).evalf(); };
+  for (unsigned i = 0; i < n; ++i) {
+    const GiNaC::ex& fi = eq.f(i, 0);
+    for (unsigned j = 0; j < n; ++j) {
+      s.M(i, j) = entry(eq.M(i, j));
+      s.K(i, j) = entry(-fi.diff(eq.q[j]));
+      s.C(i, j) = entry(-fi.diff(eq.qd[j]));
+    }
+    for (unsigned k = 0; k < eq.inputs.size(); ++k) s.B_load(i, k) = entry(fi.diff(eq.inputs[k]));
+  }
+  (void)sy;
+  return s;
+}
+
+}  // namespace eomc

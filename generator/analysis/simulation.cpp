@@ -135,7 +135,7 @@ std::vector<CaseRun> run_scenario(const SimulateRequest& req, const Model& base,
   std::shared_ptr<rt::GeneratedModel> compiled;
   std::map<std::string, double> compiled_values;  // what the compiled model holds now
   std::shared_ptr<rt::NonlinearModel> compiled_nonlinear;
-  if (req.compile) {
+  if (req.compile && !base.large_motion) {
     Derivation defaults = derive_model(base);
     if (defaults.nonlinear && defaults.symbols->has_nonlinear_elements())
       compiled_nonlinear = compile_and_load_nonlinear(defaults, req.model_path, base.source_text, err);
@@ -147,7 +147,12 @@ std::vector<CaseRun> run_scenario(const SimulateRequest& req, const Model& base,
   for (const ScenarioCase& c : sc.cases) {
     if (!req.only_case.empty() && c.name != req.only_case) continue;
     Derivation d = derive_model(base, case_overrides(req, c));
-    require_small_motion(d, "simulate");
+    if (d.multibody) {
+      if (req.compile) throw unsupported(c.loc, "--compile for a large-motion model");
+      if (!req.skip_check) require_identical_routes(d, 2);
+      runs.push_back(run_multibody_case(req, sc, c, d));
+      continue;
+    }
     std::ostringstream warnings;
     report_sanity_warnings(d, warnings);
     if (!warnings.str().empty()) err << fmt::format("eomc simulate [{}]:\n", c.name) << warnings.str();

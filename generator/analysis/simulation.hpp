@@ -94,5 +94,9 @@ rt::RoadSynthesis synthesize_scenario_road(const Scenario& scenario, const Deriv
 CaseRun run_nonlinear_case(const SimulateRequest& req, const Scenario& sc, const ScenarioCase& c, const Derivation& d,
                            std::shared_ptr<const rt::RoadSynthesis> road, const rt::NonlinearModel* compiled = nullptr);
 
+// One case of a large-motion model (analysis/multibody_case.cpp): coordinates and rates absolute
+// (from the reference configuration), the model's outputs (positions, energies, spring forces,
+// joint reactions) by name.
+CaseRun run_multibody_case(const SimulateRequest& req, const Scenario& sc, const ScenarioCase& c, const Derivation& d);
 
 }  // namespace eomc

@@ -40,13 +40,6 @@ namespace {
 // The axial vector of the skew part of a 3x3 matrix W ([w]x = W for a skew W).
 Vec3 vee(const Mat3& W) { return {(W(2, 1) - W(1, 2)) / 2, (W(0, 2) - W(2, 0)) / 2, (W(1, 0) - W(0, 1)) / 2}; }
 
-Mat3 diff_matrix(const Mat3& R, const GiNaC::symbol& q) {
-  Mat3 D(3, 3);
-  for (unsigned i = 0; i < 3; ++i)
-    for (unsigned j = 0; j < 3; ++j) D(i, j) = R(i, j).diff(q);
-  return D;
-}
-
 }  // namespace
 
 MultibodySystem multibody_lagrange(const MultibodyKinematics& kin, const TrigForms& trig, MultibodyEnergy* energy) {
@@ -58,40 +51,59 @@ MultibodySystem multibody_lagrange(const MultibodyKinematics& kin, const TrigFor
   out.M = GiNaC::matrix(static_cast<unsigned>(n), static_cast<unsigned>(n));
   out.velocity = GiNaC::matrix(static_cast<unsigned>(n), 1);
   out.gravity = GiNaC::matrix(static_cast<unsigned>(n), 1);
+  // Everything in s, c form, differentiated by the chain rule (TrigForms::diff_q).
+  auto sc = [&](const Vec3& v) { return Vec3{trig.to_sc(v[0]), trig.to_sc(v[1]), trig.to_sc(v[2])}; };
+  auto sc_matrix = [&](const Mat3& R) {
+    Mat3 out3(3, 3);
+    for (unsigned i = 0; i < 3; ++i)
+      for (unsigned j = 0; j < 3; ++j) out3(i, j) = trig.to_sc(R(i, j));
+    return out3;
+  };
+  auto diff_matrix = [&](const Mat3& R, size_t j) {
+    Mat3 D(3, 3);
+    for (unsigned a = 0; a < 3; ++a)
+      for (unsigned b = 0; b < 3; ++b) D(a, b) = trig.diff_q(R(a, b), j);
+    return D;
+  };
+  auto canonical = [&](const GiNaC::ex& e) {
+    GiNaC::ex c;
+    return trig.canonical(e, c, 2000) ? c : e;
+  };
 
   const Vec3 g = gravity_vector(sy);
   GiNaC::ex T = 0, Vg = 0;
   for (const auto& b : kin.bodies()) {
+    const Vec3 r = sc(b.r);
+    const Mat3 R = sc_matrix(b.R);
     Vec3 v{0, 0, 0}, w{0, 0, 0};
     for (size_t j = 0; j < n; ++j) {
-      const GiNaC::symbol& q = sy.x(j);
-      for (int i = 0; i < 3; ++i) v[i] += b.r[i].diff(q) * sy.v(j);
-      if (!b.R.has(q)) continue;
-      Vec3 wj = vee(transposed(b.R).mul(diff_matrix(b.R, q)));  // body axes
-      for (int i = 0; i < 3; ++i) w[i] += trig.reduced(wj[i]) * sy.v(j);
+      for (int i = 0; i < 3; ++i) v[i] += trig.diff_q(r[i], j) * sy.v(j);
+      if (!b.R.has(sy.x(j))) continue;
+      Vec3 wj = vee(transposed(R).mul(diff_matrix(R, j)));  // body axes
+      for (int i = 0; i < 3; ++i) w[i] += canonical(wj[i]) * sy.v(j);
     }
     Vec3 Iw = times(b.inertia, w);
     T += b.mass * dot(v, v) / 2 + dot(w, Iw) / 2;
-    Vg -= b.mass * dot(g, b.r);
+    Vg -= b.mass * dot(g, r);
   }
   std::vector<GiNaC::ex> p(n);
   for (size_t i = 0; i < n; ++i) p[i] = T.diff(sy.v(i));
   for (size_t i = 0; i < n; ++i) {
     for (size_t j = 0; j < n; ++j) out.M(i, j) = p[i].diff(sy.v(j));
-    GiNaC::ex vel = T.diff(sy.x(i));
-    for (size_t j = 0; j < n; ++j) vel -= p[i].diff(sy.x(j)) * sy.v(j);
+    GiNaC::ex vel = trig.diff_q(T, i);
+    for (size_t j = 0; j < n; ++j) vel -= trig.diff_q(p[i], j) * sy.v(j);
     out.velocity(i, 0) = vel;
-    out.gravity(i, 0) = -Vg.diff(sy.x(i));
+    out.gravity(i, 0) = -trig.diff_q(Vg, i);
   }
 
   GiNaC::ex Vs = 0;
   for (const Element& e : m.elements) {
     const Spring& s = std::get<Spring>(e.kind);
-    Vec3 a = kin.point_position(s.ends[0]), b = kin.point_position(s.ends[1]);
+    Vec3 a = sc(kin.point_position(s.ends[0])), b = sc(kin.point_position(s.ends[1]));
     Vec3 d{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
     GiNaC::ex half_L2 = dot(d, d) / 2;
     LineElementColumn col{e.name, e.loc, GiNaC::matrix(static_cast<unsigned>(n), 1)};
-    for (size_t i = 0; i < n; ++i) col.column(i, 0) = half_L2.diff(sy.x(i));
+    for (size_t i = 0; i < n; ++i) col.column(i, 0) = trig.diff_q(half_L2, i);
     out.elements.push_back(std::move(col));
     GiNaC::ex L = GiNaC::sqrt(2 * half_L2);
     Vs += spring_stiffness(sy, e, s) * GiNaC::pow(L - free_length(kin, e, s), 2) / 2;
@@ -103,21 +115,21 @@ MultibodySystem multibody_lagrange(const MultibodyKinematics& kin, const TrigFor
     for (int i = 0; i < 3; ++i) F[i] = sy.parse(l.force[i], scope_parameters | scope_load_inputs, who + " force");
     if (l.moment)
       for (int i = 0; i < 3; ++i) Mo[i] = sy.parse((*l.moment)[i], scope_parameters | scope_load_inputs, who + " moment");
-    Vec3 r = kin.point_position(l.point);
+    Vec3 r = sc(kin.point_position(l.point));
     const auto& body = kin.bodies()[static_cast<size_t>(kin.body_index(l.point.body))];
+    const Mat3 R = sc_matrix(body.R);
     LoadColumn col{l.name, l.loc, GiNaC::matrix(static_cast<unsigned>(n), 1)};
     for (size_t i = 0; i < n; ++i) {
-      const GiNaC::symbol& q = sy.x(i);
-      GiNaC::ex Q = F[0] * r[0].diff(q) + F[1] * r[1].diff(q) + F[2] * r[2].diff(q);
-      if (l.moment && body.R.has(q)) {
-        Vec3 wi = vee(diff_matrix(body.R, q).mul(transposed(body.R)));  // global axes
-        for (int k = 0; k < 3; ++k) Q += Mo[k] * trig.reduced(wi[k]);
+      GiNaC::ex Q = F[0] * trig.diff_q(r[0], i) + F[1] * trig.diff_q(r[1], i) + F[2] * trig.diff_q(r[2], i);
+      if (l.moment && body.R.has(sy.x(i))) {
+        Vec3 wi = vee(diff_matrix(R, i).mul(transposed(R)));  // global axes
+        for (int k = 0; k < 3; ++k) Q += Mo[k] * canonical(wi[k]);
       }
       col.column(i, 0) = Q;
     }
     out.loads.push_back(std::move(col));
   }
-  if (energy) *energy = {T, Vg + Vs};
+  if (energy) *energy = {trig.from_sc(T), trig.from_sc(Vg + Vs)};
   return out;
 }
 

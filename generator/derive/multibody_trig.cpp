@@ -37,8 +37,14 @@ bool TrigForms::canonical(const GiNaC::ex& e, GiNaC::ex& out, size_t max_terms) 
 
 GiNaC::ex TrigForms::reduced(const GiNaC::ex& e) const {
   GiNaC::ex c;
-  if (!canonical(e, c, 2000)) return e;
+  if (!canonical(e, c, 2000)) return from_sc(e);
   return from_sc(c);
+}
+
+GiNaC::ex TrigForms::diff_q(const GiNaC::ex& e, size_t i) const {
+  GiNaC::ex d = e.diff(symbols_.x(i));
+  if (is_angle_[i]) d += e.diff(s_[i]) * c_[i] - e.diff(c_[i]) * s_[i];
+  return d;
 }
 
 }  // namespace eomc

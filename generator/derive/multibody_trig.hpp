@@ -24,6 +24,11 @@ class TrigForms {
   // The same back in sin and cos: a shorter, exact form of a derived expression.
   GiNaC::ex reduced(const GiNaC::ex& e) const;
 
+  // d/dq_i of an expression in s, c form: the chain rule through s_i' = c_i, c_i' = -s_i, on
+  // polynomials. (GiNaC's own diff of sin(q) finds its derivative by throwing and catching an
+  // exception per call, which dominated the derivation of long chains.)
+  GiNaC::ex diff_q(const GiNaC::ex& sc_form, size_t i) const;
+
   const std::vector<bool>& is_angle() const { return is_angle_; }
   const GiNaC::symbol& s(size_t i) const { return s_[i]; }
   const GiNaC::symbol& c(size_t i) const { return c_[i]; }

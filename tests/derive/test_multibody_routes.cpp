@@ -94,7 +94,7 @@ TEST(MultibodyRoutes, FreeBodyMassMatrixAtReferenceIsMassAndPrincipalMoments) {
   const GiNaC::matrix& M = d.multibody->lagrange.M;
   ex expected[6] = {s.named("m"), s.named("m"), s.named("m"), s.named("J3"), s.named("J2"), s.named("J1")};
   for (unsigned i = 0; i < 6; ++i)
-    for (unsigned j = 0; j < 6; ++j) EXPECT_TRUE(same(M(i, j).subs(zero), i == j ? expected[i] : ex(0))) << i << "," << j;
+    for (unsigned j = 0; j < 6; ++j) EXPECT_TRUE(same(d.multibody->trig->from_sc(M(i, j)).subs(zero), i == j ? expected[i] : ex(0))) << i << "," << j;
 }
 
 class MultibodyProof : public ::testing::TestWithParam<const char*> {};

@@ -42,7 +42,7 @@ eomc_stage(check
 # What leaves the generator: printed equations and bonds, emitted C++, output files.
 eomc_stage(output
   SOURCES output_files.cpp print_equations.cpp print_bonds.cpp emit_cpp.cpp emit_force_laws.cpp emit_python.cpp program_compiler.cpp
-          model_program.cpp canonical_order.cpp
+          model_program.cpp canonical_order.cpp multibody_program.cpp emit_multibody.cpp
   BELOW check)
 
 # What a user asks of a derived model, with no command line and no file writing: scenario and

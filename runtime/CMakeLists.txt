@@ -12,6 +12,8 @@ add_library(eomc_runtime STATIC
   eomc/cvode_integration.cpp
   eomc/jacobian_check.cpp
   eomc/expression_program.cpp
+  eomc/expression_tape.cpp
+  eomc/multibody_model.cpp
   eomc/svg_plot.cpp
   eomc/modal_analysis.cpp
   eomc/model_program.cpp

@@ -14,6 +14,7 @@
 #include "model/model_error.hpp"
 #include "output/emit_cpp.hpp"
 #include "output/emit_force_laws.hpp"
+#include "output/emit_multibody.hpp"
 
 namespace eomc {
 
@@ -161,6 +162,20 @@ std::shared_ptr<rt::NonlinearModel> compile_and_load_nonlinear(const Derivation&
     delete m;
     dlclose(handle);
   });
+}
+
+std::shared_ptr<rt::MultibodyModel> compile_and_load_multibody(const MultibodyEquations& eq, const std::string& model_path,
+                                                               const std::string& model_bytes, std::ostream& log) {
+  const std::string& name = eq.model_name;
+  Loaded l = compile_files(emit_multibody(eq, model_path, model_bytes), name + "_multibody", "eomc_create_multibody_" + name, model_path, log);
+  rt::MultibodyModel* model = reinterpret_cast<rt::MultibodyModel* (*)()>(l.factory)();
+  void* handle = l.handle;
+  auto shared = std::shared_ptr<rt::MultibodyModel>(model, [handle](rt::MultibodyModel* m) {
+    delete m;
+    dlclose(handle);
+  });
+  shared->set_parameters(eq.parameter_values);
+  return shared;
 }
 
 }  // namespace eomc

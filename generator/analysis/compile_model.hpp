@@ -5,8 +5,10 @@
 #include <ostream>
 #include <string>
 
+#include "derive/multibody_equations.hpp"
 #include "derive/pipeline.hpp"
 #include "eomc/generated_model.hpp"
+#include "eomc/multibody_model.hpp"
 #include "eomc/nonlinear_model.hpp"
 
 namespace eomc {
@@ -24,5 +26,10 @@ std::shared_ptr<rt::GeneratedModel> compile_and_load(const Derivation& d, const 
 // The same for a model with gravity or force laws: its NonlinearSystem (emit_force_laws.hpp).
 std::shared_ptr<rt::NonlinearModel> compile_and_load_nonlinear(const Derivation& d, const std::string& model_path, const std::string& model_bytes,
                                                                std::ostream& log);
+
+// The same for a large-motion model: its emitted MultibodySystem (emit_multibody.hpp), with the
+// model's parameter values. `model_path` names it in the banner and in diagnostics.
+std::shared_ptr<rt::MultibodyModel> compile_and_load_multibody(const MultibodyEquations& eq, const std::string& model_path,
+                                                               const std::string& model_bytes, std::ostream& log);
 
 }  // namespace eomc

@@ -51,6 +51,15 @@ target_compile_definitions(eomc_tests PRIVATE
 gtest_discover_tests(eomc_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 add_subdirectory(bench)
 
+# Large-motion models (hand-written MultibodyEquations): the expression tape, the interpreted
+# rt::MultibodyModel and the emitted solver compiled on the fly. An executable of their own: it
+# links the generator only up to analysis/ (compile-and-load), not the whole suite.
+add_executable(eomc_multibody_tests runtime/test_multibody_model.cpp output/test_multibody_emit.cpp)
+target_link_libraries(eomc_multibody_tests PRIVATE eomc_analysis eomc_runtime GTest::gtest_main)
+target_include_directories(eomc_multibody_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(eomc_multibody_tests PRIVATE EOMC_TEST_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch")
+gtest_discover_tests(eomc_multibody_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
 # Every model in models/ emits and prints the same bytes in two processes (other working
 # directory, other environment size, another load address of libginac and so another GiNaC
 # hash order).

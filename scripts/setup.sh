@@ -8,6 +8,9 @@ packages=(build-essential cmake pkg-config ccache
           libopenmpi-dev openmpi-bin
           pybind11-dev python3-dev python3-numpy python3-scipy python3-pytest
           clang-14 libclang-rt-14-dev)  # scripts/fuzz.sh: libFuzzer is in clang's runtime (libclang_rt.fuzzer)
+# Optional, for tests/bench/bench_multibody only (the engines the large-motion rhs is measured
+# against; the build and every test do without them): EOMC_BENCH_ENGINES=1 scripts/setup.sh
+if [ "${EOMC_BENCH_ENGINES:-0}" = 1 ]; then packages+=(libmujoco-dev libsimbody-dev); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,6 +1,7 @@
 // GiNaC expressions to expression tapes, and a large-motion model's program.
 #include "output/multibody_program.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <stdexcept>
 #include <tuple>
@@ -228,13 +229,15 @@ int TapeBuilder::trig(bool sine, const ex& arg) {
     result = unary(op, emit(arg, false));
   } else if (terms.size() == 1 && terms[0].first == 1) {
     result = unary(op, emit(terms[0].second, false));
-  } else if (terms.size() == 1 && terms[0].first < 0) {
+  } else if (std::none_of(terms.begin(), terms.end(), [](const auto& t) { return t.first > 0; })) {
     // sin(-a) = -sin(a), cos(-a) = cos(a)
     const int s = trig(sine, -arg);
     result = sine ? unary(TapeOp::neg, s) : s;
   } else {
-    // sin(A + B) = sA cB + cA sB, cos(A + B) = cA cB - sA sB, A the first angle once.
-    const ex a = terms[0].second;
+    // sin(A + B) = sA cB + cA sB, cos(A + B) = cA cB - sA sB: A the first term with a positive
+    // coefficient (k a, read further as a + (k - 1) a when k > 1), B the rest.
+    const auto first = std::find_if(terms.begin(), terms.end(), [](const auto& t) { return t.first > 0; });
+    const ex a = terms.size() == 1 ? first->second : first->first * first->second;
     const ex b = arg - a;
     const int sa = trig(true, a), ca = trig(false, a), sb = trig(true, b), cb = trig(false, b);
     result = sine ? binary(TapeOp::add, binary(TapeOp::mul, sa, cb), binary(TapeOp::mul, ca, sb))

@@ -43,7 +43,7 @@ eomc_stage(check
 # What leaves the generator: printed equations and bonds, emitted C++, output files.
 eomc_stage(output
   SOURCES output_files.cpp print_equations.cpp print_bonds.cpp emit_cpp.cpp emit_force_laws.cpp emit_python.cpp program_compiler.cpp
-          model_program.cpp canonical_order.cpp print_multibody.cpp
+          model_program.cpp canonical_order.cpp print_multibody.cpp multibody_program.cpp emit_multibody.cpp
   BELOW check)
 
 # What a user asks of a derived model, with no command line and no file writing: scenario and
@@ -52,7 +52,7 @@ eomc_stage(output
 # compile-and-load of an emitted solver. The Python module stands on this stage too.
 eomc_stage(analysis
   SOURCES scenario.cpp road_file.cpp compile_model.cpp ranks.cpp topology_cache.cpp section_stresses.cpp modes.cpp
-          frequency_response.cpp psd.cpp statics.cpp simulation.cpp nonlinear_case.cpp sweep.cpp study.cpp
+          frequency_response.cpp psd.cpp statics.cpp simulation.cpp nonlinear_case.cpp multibody_case.cpp sweep.cpp study.cpp
   BELOW output
   PUBLIC_LIBS ${CMAKE_DL_LIBS})
 if(MPI_CXX_FOUND)

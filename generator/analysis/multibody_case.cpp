@@ -3,17 +3,16 @@
 // nonlinear integrators, on the interpreted model built from the derived equations.
 #include <fmt/format.h>
 
-#include "analysis/multibody_model.hpp"
 #include "analysis/simulation.hpp"
 #include "eomc/nonlinear_simulation.hpp"
 #include "model/model_error.hpp"
+#include "output/multibody_program.hpp"
 
 namespace eomc {
 
 CaseRun run_multibody_case(const SimulateRequest& req, const Scenario& sc, const ScenarioCase& c, const Derivation& d) {
   const MultibodyEquations& eq = d.multibody->equations;
-  std::unique_ptr<rt::NonlinearModel> built = interpreted_multibody_model(eq);
-  const rt::NonlinearModel& model = *built;
+  const rt::MultibodyModel model(std::make_shared<rt::MultibodyProgram>(multibody_program(eq)));
   const std::vector<std::string>& coords = eq.coordinate_names;
   const auto n = static_cast<Eigen::Index>(coords.size());
 

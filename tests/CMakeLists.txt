@@ -29,6 +29,7 @@ add_executable(eomc_tests
   analysis/test_section_stress.cpp
   analysis/test_analysis_limits.cpp
   analysis/test_statics.cpp
+  analysis/test_multibody_simulation.cpp
   runtime/test_integrators.cpp
   runtime/test_dormand_prince.cpp
   runtime/test_svg_plot.cpp

@@ -10,9 +10,12 @@
 
 namespace eomc {
 
-CaseRun run_multibody_case(const SimulateRequest& req, const Scenario& sc, const ScenarioCase& c, const Derivation& d) {
+CaseRun run_multibody_case(const SimulateRequest& req, const Scenario& sc, const ScenarioCase& c, const Derivation& d,
+                           const rt::NonlinearModel* emitted) {
   const MultibodyEquations& eq = d.multibody->equations;
-  const rt::MultibodyModel model(std::make_shared<rt::MultibodyProgram>(multibody_program(eq)));
+  std::unique_ptr<rt::MultibodyModel> interpreted;
+  if (!emitted) interpreted = std::make_unique<rt::MultibodyModel>(std::make_shared<rt::MultibodyProgram>(multibody_program(eq)));
+  const rt::NonlinearModel& model = emitted ? *emitted : *interpreted;
   const std::vector<std::string>& coords = eq.coordinate_names;
   const auto n = static_cast<Eigen::Index>(coords.size());
 
@@ -45,9 +48,10 @@ CaseRun run_multibody_case(const SimulateRequest& req, const Scenario& sc, const
 
   CaseRun run;
   run.name = c.name;
-  run.nonlinear = true;
+  run.nonlinear = false;  // no switching functions: no events or loss files
   run.method = fixed ? fmt::format("{} at h = {} s (large motion)", rt::method_name(o.method), o.h)
                      : fmt::format("{} at rtol = {:g}, atol = {:g} (large motion)", rt::method_name(o.method), o.rtol, o.atol);
+  if (emitted) run.method += ", emitted solver";
   rt::NonlinearResult r = rt::simulate_nonlinear(model, p, o);
   if (r.status != rt::NonlinearStatus::ok)
     throw ModelError({sc.file, c.loc.line, c.loc.column}, fmt::format("case '{}': {}", c.name, r.message), exit_run_failed);

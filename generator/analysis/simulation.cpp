@@ -135,6 +135,11 @@ std::vector<CaseRun> run_scenario(const SimulateRequest& req, const Model& base,
   std::shared_ptr<rt::GeneratedModel> compiled;
   std::map<std::string, double> compiled_values;  // what the compiled model holds now
   std::shared_ptr<rt::NonlinearModel> compiled_nonlinear;
+  std::shared_ptr<rt::MultibodyModel> emitted_multibody;
+  if (req.compile && base.large_motion) {
+    Derivation defaults = derive_model(base);
+    emitted_multibody = compile_and_load_multibody(defaults.multibody->equations, req.model_path, base.source_text, err);
+  }
   if (req.compile && !base.large_motion) {
     Derivation defaults = derive_model(base);
     if (defaults.nonlinear && defaults.symbols->has_nonlinear_elements())
@@ -148,9 +153,12 @@ std::vector<CaseRun> run_scenario(const SimulateRequest& req, const Model& base,
     if (!req.only_case.empty() && c.name != req.only_case) continue;
     Derivation d = derive_model(base, case_overrides(req, c));
     if (d.multibody) {
-      if (req.compile) throw unsupported(c.loc, "--compile for a large-motion model");
       if (!req.skip_check) require_identical_routes(d, 2);
-      runs.push_back(run_multibody_case(req, sc, c, d));
+      if (emitted_multibody) {  // the emitted solver at this case's parameters
+        GiNaC::exmap values = d.symbols->parameter_values();
+        for (const auto& p : base.parameters) emitted_multibody->set_parameter(p.name, to_double(values.at(d.symbols->named(p.name))));
+      }
+      runs.push_back(run_multibody_case(req, sc, c, d, emitted_multibody.get()));
       continue;
     }
     std::ostringstream warnings;

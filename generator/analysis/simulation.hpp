@@ -97,6 +97,8 @@ CaseRun run_nonlinear_case(const SimulateRequest& req, const Scenario& sc, const
 // One case of a large-motion model (analysis/multibody_case.cpp): coordinates and rates absolute
 // (from the reference configuration), the model's outputs (positions, energies, spring forces,
 // joint reactions) by name.
-CaseRun run_multibody_case(const SimulateRequest& req, const Scenario& sc, const ScenarioCase& c, const Derivation& d);
+// `emitted`: the compiled solver (simulate --compile), else null (the interpreted model).
+CaseRun run_multibody_case(const SimulateRequest& req, const Scenario& sc, const ScenarioCase& c, const Derivation& d,
+                           const rt::NonlinearModel* emitted = nullptr);
 
 }  // namespace eomc

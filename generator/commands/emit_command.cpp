@@ -12,6 +12,7 @@
 #include "model/model_error.hpp"
 #include "output/emit_cpp.hpp"
 #include "output/emit_force_laws.hpp"
+#include "output/emit_multibody.hpp"
 #include "output/emit_python.hpp"
 #include "output/output_files.hpp"
 
@@ -26,14 +27,17 @@ struct EmitOptions {
 
 int emit_command(const EmitOptions& o, std::ostream& out, std::ostream& err) {
   Derivation d = derive_model_file(o.model_path);
-  require_small_motion(d, "emit");
   report_sanity_warnings(d, err);
   if (o.skip_check)
     err << "eomc: warning: --skip-check: the Lagrange and Newton-Euler routes were not compared; these equations are unverified\n";
   else
     require_identical_routes(d, 3);
   std::vector<EmittedFile> files;
-  if (d.nonlinear) {
+  if (d.multibody) {
+    // Large motion: M(q), f, the outputs and the residual's partials as straight-line code.
+    if (o.python) throw unsupported({o.model_path, 0, 0}, "--python for a large-motion model");
+    files = emit_multibody(d.multibody->equations, o.model_path, d.model->source_text);
+  } else if (d.nonlinear) {
     // Gravity or force laws: the routes' own system closed by the laws (NonlinearSystem).
     if (o.python) throw unsupported({o.model_path, 0, 0}, "--python for a model with gravity or force laws");
     files = emit_nonlinear_model(d, o.model_path, d.model->source_text);

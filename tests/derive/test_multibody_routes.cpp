@@ -161,8 +161,9 @@ TEST(MultibodyLinearization, PendulumSwingsAtSqrtGOverLAboutItsEquilibrium) {
   EXPECT_TRUE(same(d.lagrange.K(0, 0), (s.named("m") * s.named("g") * s.named("l")).subs(v)));
   CliResult c = run({"modes", data_path("models/large/pendulum.toml")});
   ASSERT_EQ(c.code, 0) << c.err;
-  // f = sqrt(g/l)/(2 pi) = sqrt(19.62)/(2 pi) = 0.704974... Hz
-  EXPECT_NE(c.out.find("0.70497"), std::string::npos) << c.out;
+  // w = sqrt(g/l) = sqrt(19.62) = 4.429447 1/s, f = w/(2 pi) = 0.704975 Hz
+  EXPECT_NE(c.out.find(" 0.7050 "), std::string::npos) << c.out;
+  EXPECT_NE(c.out.find(" 4.42945 "), std::string::npos) << c.out;
 }
 
 TEST(MultibodyLinearization, DoublePendulumWithASpringFindsItsEquilibriumByNewton) {

@@ -11,14 +11,14 @@ namespace eomc::python {
 // A number's exact decimal text: a Python float by its shortest repr, an integer (also NumPy's,
 // through __index__) by its digits, a NumPy floating scalar by its own shortest text (str of
 // np.float32(0.1) is "0.1", not the binary value 0.10000000149...), a string as written.
-std::string number_text(const py::handle& value, const std::string& name) {
+std::string number_text(const py::handle& value, const std::string& what) {
   if (py::isinstance<py::bool_>(value) || py::isinstance(value, py::module_::import("numpy").attr("bool_")))
-    throw py::type_error(fmt::format("set['{}']: expected a number, got a bool", name));
+    throw py::type_error(fmt::format("{}: expected a number, got a bool", what));
   if (py::isinstance<py::str>(value)) return std::string(py::str(value));
   if (py::isinstance<py::float_>(value)) return std::string(py::repr(value));
   if (py::hasattr(value, "__index__")) return std::string(py::str(py::module_::import("operator").attr("index")(value)));
   if (py::hasattr(value, "dtype") && py::hasattr(value, "__float__")) return std::string(py::str(value));
-  throw py::type_error(fmt::format("set['{}']: expected a number (int, float, a NumPy scalar or a decimal string), got {}", name,
+  throw py::type_error(fmt::format("{}: expected a number (int, float, a NumPy scalar or a decimal string), got {}", what,
                                    std::string(py::str(py::type::handle_of(value).attr("__name__")))));
 }
 
@@ -29,7 +29,7 @@ Overrides overrides_for(const Model& model, const py::dict& set) {
     bool known = false;
     for (const auto& p : model.parameters) known = known || p.name == name;
     if (!known) throw py::key_error(fmt::format("'{}' is not a parameter with a value in {}", name, model.file));
-    std::string text = number_text(value, name);
+    std::string text = number_text(value, fmt::format("set['{}']", name));
     try {
       out[name] = exact_rational(text);
     } catch (...) {

@@ -7,6 +7,7 @@ packages=(build-essential cmake pkg-config ccache
           libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev
           libopenmpi-dev openmpi-bin
           pybind11-dev python3-dev python3-numpy python3-scipy python3-pytest
+          python3-pandas  # optional for users (to_pandas()); the Python tests test it
           clang-14 libclang-rt-14-dev)  # scripts/fuzz.sh: libFuzzer is in clang's runtime (libclang_rt.fuzzer)
 missing=()
 for p in "${packages[@]}"; do

@@ -29,19 +29,23 @@ v=$("$tmp/root/usr/bin/eomc" --version)
 echo "$v"
 grep -q "^eomc $version (GiNaC " <<<"$v" || { echo "FAIL: the packaged eomc --version printed '$v'" >&2; exit 1; }
 
-# With the Python module (PYTHON_EXE given): it ships in usr/lib/python3/dist-packages, where
-# Debian's python3 finds it once installed, stripped, and it imports from the unpacked package.
+# With the Python package (PYTHON_EXE given): it ships in usr/lib/python3/dist-packages/eomc/,
+# where Debian's python3 finds it once installed (the extension, stripped, and the pure-Python
+# layer with its stub), and it imports from the unpacked package.
 if [ -n "${4:-}" ]; then
-  module=$(grep -E '^\./usr/lib/python3/dist-packages/eomc\.cpython-.*\.so$' <<<"$files") ||
-    { echo "FAIL: no eomc module under usr/lib/python3/dist-packages" >&2; exit 1; }
+  module=$(grep -E '^\./usr/lib/python3/dist-packages/eomc/_eomc\.cpython-.*\.so$' <<<"$files") ||
+    { echo "FAIL: no eomc extension under usr/lib/python3/dist-packages/eomc" >&2; exit 1; }
+  for f in __init__.py _results.py __init__.pyi py.typed; do
+    grep -qxF "./usr/lib/python3/dist-packages/eomc/$f" <<<"$files" || { echo "FAIL: eomc/$f missing from the package" >&2; exit 1; }
+  done
   for p in python3 python3-numpy; do
     grep -qE "(^|, )$p( |,|$)" <<<"$depends" || { echo "FAIL: Depends lacks $p" >&2; exit 1; }
   done
   size=$(stat -c %s "$tmp/root/$module")
   [ "$size" -lt 30000000 ] || { echo "FAIL: the packaged module is $size bytes: not stripped" >&2; exit 1; }
-  pv=$(PYTHONPATH="$tmp/root/usr/lib/python3/dist-packages" "$4" -c "import eomc; print(eomc.__version__, eomc.__file__)")
+  pv=$(cd "$tmp" && PYTHONPATH="$tmp/root/usr/lib/python3/dist-packages" "$4" -c "import eomc; print(eomc.__version__, eomc.__file__, type(eomc.statics('$source/tests/data/models/quarter_car_liftoff.toml')).__name__)")
   echo "python: $pv"
-  grep -q "^$version $tmp/root/usr/lib/python3/dist-packages/eomc" <<<"$pv" || { echo "FAIL: import eomc printed '$pv'" >&2; exit 1; }
+  grep -q "^$version $tmp/root/usr/lib/python3/dist-packages/eomc/__init__.py Statics$" <<<"$pv" || { echo "FAIL: import eomc printed '$pv'" >&2; exit 1; }
 fi
 
 # `simulate --compile` of the packaged command compiles against the packaged runtime headers

@@ -123,13 +123,15 @@ cmake --build "$tmp/nl/build" -j2 >/dev/null
 "$tmp/nl/build/nl" || { echo "FAIL: the installed runtime's CVODE run" >&2; exit 1; }
 
 # The installed eomc_add_model(... PYTHON): the quarter car as a Python module; and the eomc
-# module itself from <prefix>/lib/python3/dist-packages (where /usr's python3 looks).
+# package itself from <prefix>/lib/python3/dist-packages/eomc/ (where /usr's python3 looks).
 if [ -n "$python" ]; then
   pv=$(cd "$tmp" && PYTHONPATH="$tmp/prefix/lib/python3/dist-packages" "$python" -c '
 import eomc
 text, identical = eomc.check("'"$source"'/tests/data/models/quarter_car.toml")
-print(eomc.__version__, identical, eomc.__file__)')
-  grep -q " True $tmp/prefix/lib/python3/dist-packages/eomc" <<<"$pv" || { echo "FAIL: the installed module printed '$pv'" >&2; exit 1; }
+d = eomc.derive("'"$source"'/tests/data/models/quarter_car.toml")
+print(eomc.__version__, identical, type(d).__name__, eomc.__file__)')
+  grep -q " True Equations $tmp/prefix/lib/python3/dist-packages/eomc/__init__.py$" <<<"$pv" ||
+    { echo "FAIL: the installed package printed '$pv'" >&2; exit 1; }
   echo "installed python module: $pv"
   mkdir -p "$tmp/py"
   cat >"$tmp/py/CMakeLists.txt" <<CMAKE

@@ -36,6 +36,11 @@ std::string json_interactions(const Model& model, const SolvedSystem& s, const s
 // Symbolic M, C, K and input matrices (nonzero entries), as a LaTeX document body or Markdown;
 // for a model with bonds also its bonds, W and the geometric E, D, U, F (print_bonds.cpp).
 std::string latex_matrices(const Model& model, const LinearSystem& sys, const BondReduction* bonds = nullptr);
+// The same matrices as one display for a notebook (Jupyter's MathJax: no document, no
+// \paragraph): each matrix whole as a bmatrix when neither side exceeds `dense_limit`, else its
+// nonzero entries as latex_matrices lists them (a 29 x 29 bmatrix is unreadable).
+inline constexpr unsigned notebook_dense_limit = 8;
+std::string latex_display(const LinearSystem& sys, unsigned dense_limit = notebook_dense_limit);
 std::string markdown_matrices(const Model& model, const LinearSystem& sys, const GiNaC::exmap& values,
                               const BondReduction* bonds = nullptr);
 

@@ -1,4 +1,5 @@
-// eomc.derive: derive/pipeline.hpp, the solved system as NumPy arrays with named rows and columns.
+// eomc.derive: derive/pipeline.hpp, the solved system as NumPy arrays with named rows and columns,
+// and the symbolic matrices as LaTeX (output/print_equations.hpp) for a notebook.
 #include "bindings.hpp"
 
 #include <pybind11/stl/filesystem.h>
@@ -10,6 +11,7 @@
 #include "derive/pipeline.hpp"
 #include "derive/solve.hpp"
 #include "model/load_model.hpp"
+#include "output/print_equations.hpp"
 
 namespace eomc::python {
 
@@ -59,6 +61,7 @@ py::dict derive(const std::filesystem::path& path, const py::dict& set, bool che
   put("G", s.G, g_rows, g_cols);
   r["rows"] = rows;
   r["columns"] = cols;
+  r["latex"] = latex_display(d.lagrange);  // the symbolic matrices, for _repr_latex_
   return r;
 }
 

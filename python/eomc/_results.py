@@ -1,7 +1,6 @@
 # The result classes of the eomc package: each wraps the dict the extension returns, with its
 # fields as attributes and still as keys (d["G"] as well as d.G: results were plain dicts before),
 # a repr that says what it holds, and to_pandas() when pandas is installed.
-from collections.abc import Mapping
 from typing import Any, NamedTuple
 
 import numpy as np
@@ -34,8 +33,10 @@ def _numbers(values, limit=6, fmt="{:.4g}"):
     return f"[{text}{', ...' if len(values) > limit else ''}]"
 
 
-class Result(Mapping):
-    """A result: its fields as attributes (r.name) and as keys (r["name"], "name" in r, r.keys())."""
+class Result:
+    """A result: its fields as attributes (r.name) and as keys (r["name"], "name" in r, r.keys(),
+    dict(r)). Not a full Mapping: a field may be called `values` (Run, Sweep), so there is no
+    values() or items() method to hide it."""
 
     __slots__ = ("_data",)
 
@@ -51,6 +52,12 @@ class Result(Mapping):
     def __len__(self):
         return len(self._data)
 
+    def __contains__(self, key):
+        return key in self._data
+
+    def keys(self):
+        return self._data.keys()
+
     def __getattr__(self, name):
         if name == "_data":  # not set yet (copy, unpickling): no recursion
             raise AttributeError(name)
@@ -64,10 +71,6 @@ class Result(Mapping):
 
     def __dir__(self):
         return sorted(set(super().__dir__()) | set(self._data))
-
-    # Identity, not Mapping's field-by-field ==, which NumPy arrays make ambiguous.
-    __eq__ = object.__eq__
-    __hash__ = object.__hash__
 
     def __reduce__(self):  # pickle and copy through the constructor (the instance is read-only)
         return type(self), (self._data,)

@@ -59,7 +59,7 @@ def test_repr_latex_shows_the_symbolic_matrices(paths):
     assert r"K &= \begin{bmatrix} \mathit{ks} & - \mathit{ks} \\ - \mathit{ks} & \mathit{ks} + \mathit{kt} \end{bmatrix}" in latex
     assert r"M &= \begin{bmatrix} \mathit{ms} & 0 \\ 0 & \mathit{mu} \end{bmatrix}" in latex
     assert r"B_{y} &= \begin{bmatrix} 0 \\ \mathit{kt} \end{bmatrix}" in latex
-    assert "B_{F}" not in latex  # no loads: no empty matrix
+    assert "B_{F} &=" not in latex  # no loads: no empty matrix
     assert r"q = (\mathrm{zs},\, \mathrm{zu})" in latex
 
 
@@ -94,7 +94,7 @@ def test_reprs_name_what_they_hold(paths):
     m = eomc.modes(paths["quarter_car"])
     assert repr(m).startswith("<eomc.Modes: 2 modes of zs, zu; f = [1.213, 10.56] Hz")
     run = eomc.simulate(paths["quarter_car"], paths["quarter_car_step"])["nominal"]
-    assert repr(run).startswith("<eomc.Run 'nominal': rkg, 201 samples, t = 0 to 2 s; outputs zs, zu, tyre, suspension")
+    assert repr(run).startswith("<eomc.Run 'nominal': rkg at h = 0.001 s, 201 samples, t = 0 to 2 s; outputs zs, zu, tyre, suspension")
     s = eomc.statics(paths["quarter_car_liftoff"])
     assert "under gravity" in repr(s) and "coordinate" in repr(s)
     f = eomc.frf(paths["quarter_car"], "zr", "zs", 1, 10, points=3)

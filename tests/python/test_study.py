@@ -1,6 +1,7 @@
 # eomc.study (python/analysis/expose_study.cpp) against closed forms, eomc.simulate and the files of
 # `eomc simulate --draw/--sweep --stat`.
 import csv
+import pathlib
 
 import numpy as np
 import pytest
@@ -10,18 +11,20 @@ import eomc
 from test_sweep import closed_form_hz
 
 
-def test_grid_study_f1_and_peak(paths):
-    s = eomc.study(paths["quarter_car"], paths["quarter_car_step"], ["f1", "peak:zs"], sweep={"ks": (12000, 20000, 3)})
+def test_grid_study_f1_and_peak(paths, tmp_path):
+    # The study's peak is over every integration step: the same as simulate's samples when it
+    # keeps every step (output_every = 1 instead of the scenario's 10).
+    every_step = tmp_path / "every_step.toml"
+    every_step.write_text(pathlib.Path(paths["quarter_car_step"]).read_text().replace("output_every = 10", "output_every = 1"))
+    s = eomc.study(paths["quarter_car"], every_step, ["f1", "peak:zs"], sweep={"ks": (12000, 20000, 3)})
     assert s.case == "nominal" and s.parameter_names == ["ks"] and s.statistic_labels == ["f1", "peak:zs"]
     assert s.parameters.shape == (3, 1) and s.statistics.shape == (3, 2)
+    np.testing.assert_array_equal(s.parameters[:, 0], [12000, 16000, 20000])
     for k, ks in enumerate(s.parameters[:, 0]):
         assert s.statistics[k, 0] == pytest.approx(closed_form_hz(ks=ks)[0], rel=1e-10)
-        # The study's peak is over every 1 ms step; simulate keeps every 10th (output_every = 10),
-        # so its sampled peak is at most the study's and, near a smooth maximum (1.2 Hz body
-        # bounce, samples 10 ms apart), within (w dt)^2 / 8 < 2e-4 of it.
-        run = eomc.simulate(paths["quarter_car"], paths["quarter_car_step"], set={"ks": ks})["nominal"]
-        sampled = np.abs(run.output("zs")).max()
-        assert sampled <= s.statistics[k, 1] <= sampled * (1 + 1e-3)
+        # The study integrates a model program, simulate the derived matrices: the same numbers to rounding.
+        run = eomc.simulate(paths["quarter_car"], every_step, set={"ks": ks})["nominal"]
+        assert s.statistics[k, 1] == pytest.approx(np.abs(run.output("zs")).max(), rel=1e-9)
     assert s.summary["f1"]["min"] == pytest.approx(s.statistics[:, 0].min(), rel=1e-15)
 
 

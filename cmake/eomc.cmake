@@ -2,7 +2,7 @@
 # file serves this source tree (eomc::eomc is an ALIAS of the eomc target) and an installed eomc
 # (find_package(eomc) includes it; eomc::eomc is then the imported executable).
 #
-#   eomc_add_model(TARGET name MODEL file [OUTPUT_DIR dir] [PYTHON])
+#   eomc_add_model(TARGET name MODEL file [OUTPUT_DIR dir] [PYTHON [PYTHON_NO_INSTALL]])
 #
 # runs `eomc emit` on MODEL (relative to the current source directory) whenever the model file
 # or the eomc executable changes, and defines the STATIC library `name` (the emitted solver,
@@ -16,18 +16,20 @@
 #
 # PYTHON also emits <model>_python.cpp, a pybind11 module named <model> around the solver, and
 # builds it as the target `name`_python into ${CMAKE_BINARY_DIR}/python/ (after
-# find_package(pybind11 CONFIG) in the calling project).
+# find_package(pybind11 CONFIG) in the calling project); `cmake --install` puts it into
+# <prefix>/${EOMC_PYTHON_INSTALL_DIR} (default lib/python3/dist-packages, beside the eomc package)
+# unless PYTHON_NO_INSTALL.
 #
 # The earlier form eomc_add_model(NAME MODEL_FILE) still works: it is
 # eomc_add_model(TARGET eomc_model_NAME MODEL MODEL_FILE OUTPUT_DIR ${PROJECT_SOURCE_DIR}/generated/NAME).
 function(eomc_add_model)
-  if(ARGC EQUAL 2 AND NOT ARGV0 MATCHES "^(TARGET|MODEL|OUTPUT_DIR|PYTHON)$")
+  if(ARGC EQUAL 2 AND NOT ARGV0 MATCHES "^(TARGET|MODEL|OUTPUT_DIR|PYTHON|PYTHON_NO_INSTALL)$")
     eomc_add_model(TARGET eomc_model_${ARGV0} MODEL "${ARGV1}" OUTPUT_DIR "${PROJECT_SOURCE_DIR}/generated/${ARGV0}")
     return()
   endif()
-  cmake_parse_arguments(PARSE_ARGV 0 arg "PYTHON" "TARGET;MODEL;OUTPUT_DIR" "")
+  cmake_parse_arguments(PARSE_ARGV 0 arg "PYTHON;PYTHON_NO_INSTALL" "TARGET;MODEL;OUTPUT_DIR" "")
   if(arg_UNPARSED_ARGUMENTS OR NOT arg_TARGET OR NOT arg_MODEL)
-    message(FATAL_ERROR "eomc_add_model(TARGET name MODEL file [OUTPUT_DIR dir] [PYTHON]): "
+    message(FATAL_ERROR "eomc_add_model(TARGET name MODEL file [OUTPUT_DIR dir] [PYTHON [PYTHON_NO_INSTALL]]): "
                         "got '${ARGV}'")
   endif()
   get_filename_component(model_abs "${arg_MODEL}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -107,5 +109,13 @@ function(eomc_add_model)
     set_target_properties(${arg_TARGET}_python PROPERTIES
       OUTPUT_NAME ${model_name}
       LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/python")
+    # `cmake --install` puts the module where eomc's own package goes, so `import <model>` works
+    # with the same PYTHONPATH (none for /usr). PYTHON_NO_INSTALL: a module for tests only.
+    if(NOT arg_PYTHON_NO_INSTALL)
+      if(NOT EOMC_PYTHON_INSTALL_DIR)
+        set(EOMC_PYTHON_INSTALL_DIR "lib/python3/dist-packages")
+      endif()
+      install(TARGETS ${arg_TARGET}_python LIBRARY DESTINATION "${EOMC_PYTHON_INSTALL_DIR}")
+    endif()
   endif()
 endfunction()

@@ -4,8 +4,9 @@
 # tractor_bump's, checks that a newer eomc regenerates the solvers; then a project whose model does not derive must fail to build with eomc's
 # file:line:col: error: line, and fail again on the next build (no stale solver links); a nonlinear
 # model under the installed runtime's CVODE adapter (SUNDIALS found through eomc's package).
-# With a Python interpreter (the build's EOMC_PYTHON), also a solver module built by the installed
-# eomc_add_model(... PYTHON) is imported and used.
+# With a Python interpreter (the build's EOMC_PYTHON), also the installed eomc package is used, a
+# solver module built by the installed eomc_add_model(... PYTHON) is imported, installed and
+# imported again, and the same module built by hand with one compiler call.
 # Usage: install_consumer.sh BUILD_DIR SOURCE_DIR TRACTOR_BUMP_EXE [PYTHON_EXE]
 set -euo pipefail
 build=$1 source=$2 tractor_bump=$3 python=${4:-}
@@ -156,4 +157,23 @@ s["ks"] = 32000.0
 np.testing.assert_allclose(s.rhs(0.0, np.array([0.01, 0, 0, 0]), np.zeros(s.n_inputs))[2], -1.28, rtol=1e-14)
 print("python module of the installed eomc_add_model: ok")
 '
+  # ... and `cmake --install` of that project puts the module beside the eomc package.
+  cmake --install "$tmp/py/build" --prefix "$tmp/py/prefix" >/dev/null
+  (cd "$tmp" && PYTHONPATH="$tmp/py/prefix/lib/python3/dist-packages" "$python" -c 'import quarter_car; assert quarter_car.System().n_states == 4') ||
+    { echo "FAIL: the installed quarter_car module" >&2; exit 1; }
+  echo "cmake --install of eomc_add_model(... PYTHON): <prefix>/lib/python3/dist-packages/quarter_car"
+
+  # The manual route (docs/python-api.md, "Emitted solver modules"): eomc emit --python and one
+  # compiler call against the installed headers and runtime library, nothing else.
+  "$tmp/prefix/bin/eomc" emit "$source/tests/data/models/quarter_car.toml" -o "$tmp/manual" --python >/dev/null
+  py_include=$("$python" -c 'import sysconfig; print(sysconfig.get_paths()["include"])')
+  py_suffix=$("$python" -c 'import sysconfig; print(sysconfig.get_config_var("EXT_SUFFIX"))')
+  c++ -O2 -std=c++20 -shared -fPIC -I"$py_include" -I"$tmp/prefix/include" -I/usr/include/eigen3 \
+      "$tmp/manual/quarter_car.cpp" "$tmp/manual/quarter_car_python.cpp" -o "$tmp/manual/quarter_car$py_suffix" \
+      "$tmp/prefix/lib/libeomc_runtime.a" -lfmt
+  (cd "$tmp" && PYTHONPATH="$tmp/manual" "$python" -c '
+import numpy as np, quarter_car
+np.testing.assert_allclose(quarter_car.System().A[2], [-64.0, 64.0, -4.0, 4.0], rtol=1e-14)') ||
+    { echo "FAIL: the quarter car module built by hand" >&2; exit 1; }
+  echo "python module built by hand (eomc emit --python, c++): ok"
 fi

@@ -44,6 +44,17 @@ Overrides overrides_for(const std::string& path, const py::dict& set) {
   return overrides_for(load_model(path), set);
 }
 
+void warn(const std::string& err_text) {
+  size_t start = 0;
+  while (start < err_text.size()) {
+    size_t end = err_text.find('\n', start);
+    if (end == std::string::npos) end = err_text.size();
+    const std::string line = err_text.substr(start, end - start);
+    if (line.find("warning:") != std::string::npos && PyErr_WarnEx(PyExc_UserWarning, line.c_str(), 1) < 0) throw py::error_already_set();
+    start = end + 1;
+  }
+}
+
 Derivation derive_without_gil(Model model, const Overrides& o) {
   py::gil_scoped_release nogil;
   return derive_model(std::move(model), o);

@@ -46,6 +46,11 @@ inline py::array_t<double> array_of(const std::vector<double>& v) {
 // {name: (from, to, points)} as swept axes (eomc.sweep, and eomc.study's grid; expose_sweep.cpp).
 std::vector<SweepAxis> sweep_axes(const py::dict& axes);
 
+// The library's warnings (the lines of its `err` stream that say "warning:": --skip-check, a
+// singular frequency, a sanity check) as Python UserWarnings; progress lines are dropped.
+// Warnings turned into errors (-W error) raise.
+void warn(const std::string& err_text);
+
 // The derivation without the GIL (it touches no Python object), so other threads run meanwhile.
 Derivation derive_without_gil(Model model, const Overrides& o);
 

@@ -38,6 +38,7 @@ py::list frf(const std::filesystem::path& path, const std::vector<std::string>& 
     py::gil_scoped_release nogil;
     run = run_frf(req, err);
   }
+  warn(err.str());
   py::list cases;
   for (const FrfCase& c : run.cases) {
     const auto nf = static_cast<py::ssize_t>(c.points.size()), p = static_cast<py::ssize_t>(c.model.outputs.size()),

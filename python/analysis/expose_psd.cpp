@@ -39,6 +39,7 @@ py::dict psd(const std::filesystem::path& path, const std::filesystem::path& roa
     py::gil_scoped_release nogil;
     run = run_psd(req, err);
   }
+  warn(err.str());
   const rt::SpectralResult& sp = run.spectra;
   const std::vector<std::string>& names = run.model.outputs;  // the requested outputs, then comfort outputs not among them
   const auto nf = static_cast<py::ssize_t>(sp.frequencies_hz.size()), p = static_cast<py::ssize_t>(names.size()),

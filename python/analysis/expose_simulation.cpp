@@ -30,6 +30,7 @@ py::dict simulate(const std::filesystem::path& path, const std::filesystem::path
     py::gil_scoped_release nogil;
     runs = run_scenario(req, err);
   }
+  warn(err.str());
   py::dict r;
   for (const auto& run : runs) {
     const Eigen::Index rows = static_cast<Eigen::Index>(run.rows.size()), cols = static_cast<Eigen::Index>(run.columns.size());

@@ -22,6 +22,7 @@ py::dict statics(const std::filesystem::path& path, const py::dict& set, bool sk
     py::gil_scoped_release nogil;
     r = run_statics(req, err);
   }
+  warn(err.str());
   py::list rows;
   for (const StaticsRow& row : r.rows) rows.append(py::make_tuple(row.kind, row.name, row.value, row.note));
   py::dict out;

@@ -62,6 +62,7 @@ py::dict study(const std::filesystem::path& path, const std::filesystem::path& s
     py::gil_scoped_release nogil;
     r = run_study(req, err);
   }
+  warn(err.str());
   py::dict summary;
   for (size_t s = 0; s < r.summaries.size(); ++s) {
     const rt::Summary& m = r.summaries[s];

@@ -50,6 +50,7 @@ py::dict sweep(const std::filesystem::path& path, const py::dict& axes, int mode
     py::gil_scoped_release nogil;
     r = run_sweep(req, err);
   }
+  warn(err.str());
   const auto n = static_cast<py::ssize_t>(r.points.size()), na = static_cast<py::ssize_t>(req.axes.size()),
              nm = static_cast<py::ssize_t>(std::max(modes, 0));
   // values[k, a]: axis a at point k; frequencies[k, j]: the (j+1)-th lowest elastic frequency at

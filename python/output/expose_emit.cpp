@@ -24,13 +24,16 @@ py::dict emit(const std::filesystem::path& path, const std::optional<std::filesy
   const std::string model_path = path.string();
   std::vector<EmittedFile> files;
   int changed = -1;
+  std::ostringstream err;
   {
     py::gil_scoped_release nogil;
     // As `eomc emit`: derived, checked unless skipped; the banner names the file as given.
     Derivation d = derive_model_file(model_path);
-    std::ostringstream err;
     report_sanity_warnings(d, err);
-    if (!skip_check) require_identical_routes(d, 3);
+    if (skip_check)
+      err << "eomc: warning: skip_check: the Lagrange and Newton-Euler routes were not compared; these equations are unverified\n";
+    else
+      require_identical_routes(d, 3);
     if (d.nonlinear) {
       if (python) throw unsupported({model_path, 0, 0}, "python=True for a model with gravity or force laws");
       files = emit_nonlinear_model(d, model_path, d.model->source_text);
@@ -40,6 +43,7 @@ py::dict emit(const std::filesystem::path& path, const std::optional<std::filesy
     }
     if (output_dir) changed = write_if_changed(output_dir->string(), files);
   }
+  warn(err.str());
   py::dict texts;
   for (const EmittedFile& f : files) texts[py::str(f.name)] = f.text;
   py::dict out;

@@ -37,3 +37,8 @@ def test_errors(paths, tmp_path):
     with pytest.raises(eomc.ModelError) as e:  # no Python module for a model with gravity (exit code 3)
         eomc.emit(paths["quarter_car_liftoff"], python=True)
     assert e.value.exit_code == 3
+
+
+def test_skip_check_warns(paths):
+    with pytest.warns(UserWarning, match="unverified"):
+        eomc.emit(paths["quarter_car"], skip_check=True)

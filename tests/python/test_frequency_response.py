@@ -74,3 +74,9 @@ def test_errors(paths, tmp_path):
         eomc.frf(paths["quarter_car"], "zr", "nope", 1, 10)
     with pytest.raises(KeyError):
         eomc.frf(paths["quarter_car"], "zr", "zs", 1, 10).response("zu", "zr")
+
+
+def test_library_warnings_are_python_warnings(paths):
+    # The command prints "warning: --skip-check ..." on stderr; Python gets a UserWarning.
+    with pytest.warns(UserWarning, match="skip-check"):
+        eomc.frf(paths["quarter_car"], "zr", "zs", 1, 10, points=3, skip_check=True)

@@ -32,7 +32,8 @@ double to_double(const GiNaC::ex& e) {
 
 }  // namespace
 
-MultibodyEquilibrium multibody_equilibrium(const SymbolTable& sy, const MultibodyEquations& eq, const GiNaC::exmap& values) {
+MultibodyEquilibrium multibody_equilibrium(const SymbolTable& sy, const TrigForms& trig, const MultibodyEquations& eq,
+                                          const GiNaC::exmap& values) {
   const size_t n = eq.q.size();
   MultibodyEquilibrium e;
   e.q.assign(n, 0);
@@ -43,7 +44,7 @@ MultibodyEquilibrium multibody_equilibrium(const SymbolTable& sy, const Multibod
   // Newton on f(q) = 0 with the exact Jacobian df/dq.
   std::vector<std::vector<GiNaC::ex>> J(n, std::vector<GiNaC::ex>(n));
   for (size_t i = 0; i < n; ++i)
-    for (size_t j = 0; j < n; ++j) J[i][j] = eq.f(static_cast<unsigned>(i), 0).diff(eq.q[j]);
+    for (size_t j = 0; j < n; ++j) J[i][j] = trig.from_sc(trig.diff_q(trig.to_sc(eq.f(static_cast<unsigned>(i), 0)), j));
   Eigen::VectorXd q = Eigen::VectorXd::Zero(static_cast<long>(n));
   for (e.iterations = 1; e.iterations <= 50; ++e.iterations) {
     std::vector<GiNaC::numeric> qn(n);
@@ -69,20 +70,20 @@ MultibodyEquilibrium multibody_equilibrium(const SymbolTable& sy, const Multibod
                                    "(the linearization that modes and frf use needs one)", model.name));
 }
 
-LinearSystem multibody_linearization(const SymbolTable& sy, const MultibodyEquations& eq, const MultibodyEquilibrium& at,
-                                     const GiNaC::exmap& values) {
+LinearSystem multibody_linearization(const SymbolTable& sy, const TrigForms& trig, const MultibodyEquations& eq,
+                                     const MultibodyEquilibrium& at, const GiNaC::exmap& values) {
   const unsigned n = static_cast<unsigned>(eq.q.size());
   LinearSystem s = zero_system("Lagrange (linearized)", eq.coordinate_names, {}, eq.input_names);
   GiNaC::exmap m = at_rest(eq, values, at.q);
   auto entry = [&](const GiNaC::ex& e) { return at.at_reference ? value(e, m) : value(e, m).evalf(); };
   for (unsigned i = 0; i < n; ++i) {
-    const GiNaC::ex& fi = eq.f(i, 0);
+    const GiNaC::ex fi = trig.to_sc(eq.f(i, 0));
     for (unsigned j = 0; j < n; ++j) {
       s.M(i, j) = entry(eq.M(i, j));
-      s.K(i, j) = entry(-fi.diff(eq.q[j]));
-      s.C(i, j) = entry(-fi.diff(eq.qd[j]));
+      s.K(i, j) = entry(-trig.from_sc(trig.diff_q(fi, j)));
+      s.C(i, j) = entry(-trig.from_sc(fi.diff(eq.qd[j])));
     }
-    for (unsigned k = 0; k < eq.inputs.size(); ++k) s.B_load(i, k) = entry(fi.diff(eq.inputs[k]));
+    for (unsigned k = 0; k < eq.inputs.size(); ++k) s.B_load(i, k) = entry(trig.from_sc(fi.diff(eq.inputs[k])));
   }
   (void)sy;
   return s;

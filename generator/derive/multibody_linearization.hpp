@@ -9,6 +9,7 @@
 
 #include "derive/linear_system.hpp"
 #include "derive/multibody_equations.hpp"
+#include "derive/multibody_trig.hpp"
 #include "model/symbols.hpp"
 
 namespace eomc {
@@ -20,9 +21,10 @@ struct MultibodyEquilibrium {
 };
 
 // Throws ModelError (located at the model's gravity, or the file) when Newton does not converge.
-MultibodyEquilibrium multibody_equilibrium(const SymbolTable& symbols, const MultibodyEquations& eq, const GiNaC::exmap& values);
+MultibodyEquilibrium multibody_equilibrium(const SymbolTable& symbols, const TrigForms& trig, const MultibodyEquations& eq,
+                                          const GiNaC::exmap& values);
 
-LinearSystem multibody_linearization(const SymbolTable& symbols, const MultibodyEquations& eq, const MultibodyEquilibrium& at,
-                                     const GiNaC::exmap& values);
+LinearSystem multibody_linearization(const SymbolTable& symbols, const TrigForms& trig, const MultibodyEquations& eq,
+                                     const MultibodyEquilibrium& at, const GiNaC::exmap& values);
 
 }  // namespace eomc

@@ -150,8 +150,10 @@ MultibodyNewtonEuler multibody_newton_euler(const MultibodyKinematics& kin, cons
   s.M = GiNaC::matrix(static_cast<unsigned>(n), static_cast<unsigned>(n));
   s.velocity = GiNaC::matrix(static_cast<unsigned>(n), 1);
   for (unsigned i = 0; i < n; ++i) {
-    for (unsigned j = 0; j < n; ++j) s.M(i, j) = tau(i, 0).diff(sy.a(j));
-    s.velocity(i, 0) = -tau(i, 0).subs(at_rest, GiNaC::subs_options::no_pattern);
+    // M's entries are the coefficients of q'' (differentiated in s, c form: see TrigForms::diff_q).
+    const GiNaC::ex t = trig.to_sc(tau(i, 0));
+    for (unsigned j = 0; j < n; ++j) s.M(i, j) = t.diff(sy.a(j));
+    s.velocity(i, 0) = -t.subs(at_rest, GiNaC::subs_options::no_pattern);
   }
 
   const Vec3 g = gravity_vector(sy);
@@ -200,7 +202,6 @@ MultibodyNewtonEuler multibody_newton_euler(const MultibodyKinematics& kin, cons
     for (const auto& f : external) accumulate(f, -1);
     out.reactions.push_back(r);
   }
-  (void)trig;
   return out;
 }
 

@@ -33,8 +33,8 @@ Derivation derive_model(Model model, const std::map<std::string, GiNaC::numeric>
     // Without one, check, print and simulate still work; the linear commands refuse the model.
     const GiNaC::exmap values = d.symbols->parameter_values();
     try {
-      d.multibody->equilibrium = multibody_equilibrium(*d.symbols, d.multibody->equations, values);
-      d.lagrange = multibody_linearization(*d.symbols, d.multibody->equations, d.multibody->equilibrium, values);
+      d.multibody->equilibrium = multibody_equilibrium(*d.symbols, *d.multibody->trig, d.multibody->equations, values);
+      d.lagrange = multibody_linearization(*d.symbols, *d.multibody->trig, d.multibody->equations, d.multibody->equilibrium, values);
       d.solved = solve_accelerations(d.lagrange, *d.model, values);
     } catch (const ModelError& e) {
       d.multibody->no_linearization = std::make_unique<ModelError>(e);

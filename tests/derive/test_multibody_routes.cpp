@@ -138,6 +138,23 @@ TEST(MultibodyProof, APlantedErrorIsFoundAndNamed) {
   EXPECT_NE(report.find("DIFFER in 1 of"), std::string::npos) << report;
 }
 
+TEST(MultibodyProof, PastTheSizeBudgetEntriesAreProvedAtRandomRationalPoints) {
+  // A budget of one term sends every nonzero difference's entry to level 2: exact evaluation at
+  // random rational points (angles on the unit circle), which still finds a planted error.
+  Derivation d = large("spherical_pendulum");
+  const MultibodyDerivation& mb = *d.multibody;
+  MultibodyCheckReport r = check_multibody_routes(*d.symbols, *mb.trig, mb.lagrange, mb.newton.system, 2, 1);
+  EXPECT_TRUE(r.identical()) << format_multibody_report(*d.model, r);
+  EXPECT_GT(r.proved_at[2], 5u);
+  EXPECT_EQ(r.proved_at[1] + r.proved_at[2] + r.proved_at[3], r.entries);
+  MultibodySystem wrong = mb.newton.system;
+  wrong.gravity(1, 0) = wrong.gravity(1, 0) * (1 + GiNaC::pow(GiNaC::sin(d.symbols->named("theta")), 2) / 1000000);
+  r = check_multibody_routes(*d.symbols, *mb.trig, mb.lagrange, wrong, 2, 1);
+  ASSERT_EQ(r.differences.size(), 1u);
+  EXPECT_EQ(r.differences[0].part, "gravity");
+  EXPECT_EQ(r.differences[0].row, "phi");
+}
+
 TEST(MultibodyProof, CheckCommandExitsZeroAndPrintGivesJson) {
   CliResult c = run({"check", data_path("models/large/spherical_pendulum.toml")});
   EXPECT_EQ(c.code, 0) << c.out << c.err;

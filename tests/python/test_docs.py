@@ -45,6 +45,7 @@ DOCUMENTS = [
     "docs/models.md",
     "docs/performance.md",
     "docs/testing.md",
+    "docs/large-motion.md",
 ]
 NOT_RUN = {"console", "text", "cmake", "cpp"}
 PYTHON_RUN_ELSEWHERE = {"README.md"}  # test_readme.py runs the README's Python block

@@ -111,10 +111,21 @@ void run_simbody(benchmark::State& st, int n) {
 
 }  // namespace
 
+// The chain lengths: EOMC_BENCH_SIZES="5,10" runs fewer (each emitted solver is compiled, or
+// found in the cache, before the cases run: the n = 80 one takes minutes to compile at -O2).
+std::vector<int> sizes() {
+  const char* e = std::getenv("EOMC_BENCH_SIZES");
+  if (!e || !*e) return {5, 10, 20, 40, 80};
+  std::vector<int> out;
+  std::stringstream ss(e);
+  for (std::string item; std::getline(ss, item, ',');) out.push_back(std::stoi(item));
+  return out;
+}
+
 int main(int argc, char** argv) {
   setenv("EOMC_CACHE_DIR", EOMC_BENCH_CACHE, 0);
   std::vector<std::shared_ptr<eomc::rt::MultibodyModel>> keep;
-  for (int n : {5, 10, 20, 40, 80}) {
+  for (int n : sizes()) {
     const eomc::MultibodyEquations eq = eomc::test::n_link_pendulum_on_cart(n);
     std::ostringstream log;
     auto emitted = eomc::compile_and_load_multibody(eq, eq.model_name, eq.model_name, log);

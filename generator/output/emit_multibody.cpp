@@ -1,6 +1,7 @@
 // Emission of large-motion solvers: each tape section printed as straight-line C++.
 #include "output/emit_multibody.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <map>
 #include <regex>
@@ -273,10 +274,31 @@ std::vector<EmittedFile> emit_multibody(const rt::MultibodyProgram& p, const std
     std::vector<std::string> targets;
     for (int k = 0; k < n * n; ++k) targets.push_back(fmt::format("dr_dq[{}]", k));
     for (int k = 0; k < n * n; ++k) targets.push_back(fmt::format("dr_dqd[{}]", k));
-    c += fmt::format("// dr/dq and dr/dq' of r = M(q) q'' - f, column-major.\n"
-                     "void MultibodySystem::evaluate_partials({}, [[maybe_unused]] const double* qdd, double* dr_dq,\n    double* dr_dqd) const {{\n",
-                     args);
-    c += pr.code(partials, targets, false) + "}\n\n";
+    const std::string signature = fmt::format("{}, [[maybe_unused]] const double* qdd, [[maybe_unused]] double* dr_dq,\n    [[maybe_unused]] double* dr_dqd", args);
+    // A large model's partials in pieces of their own (each recomputes the subexpressions it
+    // needs): one function of 2 n^2 outputs takes the compiler minutes and gigabytes at n = 80,
+    // and the Jacobian is asked for far less often than the rhs.
+    const size_t piece = 256;
+    if (partials.size() <= 2 * piece) {
+      c += fmt::format("// dr/dq and dr/dq' of r = M(q) q'' - f, column-major.\nvoid MultibodySystem::evaluate_partials({}) const {{\n", signature);
+      c += pr.code(partials, targets, false) + "}\n\n";
+    } else {
+      c += "namespace {\n\n";
+      size_t pieces = 0;
+      for (size_t first = 0; first < partials.size(); first += piece, ++pieces) {
+        const size_t last = std::min(partials.size(), first + piece);
+        c += fmt::format("void partials_{}([[maybe_unused]] const Params& p_, [[maybe_unused]] const Derived& d_, [[maybe_unused]] const double* k_,\n    {}) {{\n",
+                         pieces, signature);
+        c += pr.code(std::vector<int>(partials.begin() + static_cast<long>(first), partials.begin() + static_cast<long>(last)),
+                     std::vector<std::string>(targets.begin() + static_cast<long>(first), targets.begin() + static_cast<long>(last)), false);
+        c += "}\n\n";
+      }
+      c += "}  // namespace\n\n";
+      c += fmt::format("// dr/dq and dr/dq' of r = M(q) q'' - f, column-major, in {} pieces.\nvoid MultibodySystem::evaluate_partials({}) const {{\n", pieces,
+                       signature);
+      for (size_t k = 0; k < pieces; ++k) c += fmt::format("  partials_{}(p_, d_, k_, t, q, qd, u, qdd, dr_dq, dr_dqd);\n", k);
+      c += "}\n\n";
+    }
   }
   c += fmt::format("}}  // namespace eomc::generated::{0}\n\neomc::rt::MultibodyModel* eomc_create_multibody_{0}() {{ return new eomc::generated::{0}::MultibodySystem(); }}\n",
                    ns);

@@ -34,6 +34,9 @@ find_package(Simbody CONFIG QUIET)
 if(Simbody_FOUND)
   add_library(eomc_bench_simbody STATIC bench_multibody_simbody.cpp)
   set_target_properties(eomc_bench_simbody PROPERTIES CXX_STANDARD 17)
+  # Debian's Simbody was built without NDEBUG, and its inline State code has another layout
+  # with it (realizeTopology crashes): that unit keeps the library's setting.
+  target_compile_options(eomc_bench_simbody PRIVATE -UNDEBUG)
   target_include_directories(eomc_bench_simbody SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
   target_link_libraries(eomc_bench_simbody PUBLIC ${Simbody_LIBRARIES})
   target_link_libraries(eomc_bench_multibody PRIVATE eomc_bench_simbody)

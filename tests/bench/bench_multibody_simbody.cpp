@@ -1,4 +1,4 @@
-// The Simbody side of bench_multibody (C++17).
+// The Simbody side of bench_multibody (C++17, without NDEBUG, as Debian built the library).
 #include "bench_multibody_simbody.hpp"
 
 #include <memory>

@@ -166,12 +166,15 @@ TEST(EmitMultibody, EmittedCodeShape) {
 
 // The emitted solver compiled on the fly and loaded: rhs, Jacobian and outputs equal the
 // interpreted model's to 1e-12 relative (to max(|value|, 1)), before and after a parameter is set.
+// The 16-link cart has more than 512 partials: its Jacobian is emitted in pieces.
 TEST(EmitMultibody, CompiledSolverEqualsTheInterpretedModel) {
   const auto dir = std::filesystem::path(EOMC_TEST_SCRATCH) / "multibody-compiled";
   setenv("EOMC_CACHE_DIR", (dir / "cache").c_str(), 1);
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> U(-2, 2);
-  for (const auto& eq : models()) {
+  std::vector<MultibodyEquations> compiled = models();
+  compiled.push_back(eomc::test::n_link_pendulum_on_cart(16));
+  for (const auto& eq : compiled) {
     std::ostringstream log;
     std::shared_ptr<eomc::rt::MultibodyModel> emitted = eomc::compile_and_load_multibody(eq, "tests/" + eq.model_name, eq.model_name, log);
     ASSERT_TRUE(emitted);

@@ -121,7 +121,13 @@ Loaded compile_files(const std::vector<EmittedFile>& files, const std::string& n
   const char* cxx_env = std::getenv("CXX");
   std::string cxx = cxx_env && *cxx_env ? cxx_env : "c++";
   std::string flags = fmt::format("-std=c++20 -O2 -fPIC -shared -I{} -I{}", quote(runtime_include_dir()), quote(EOMC_EIGEN_INCLUDE_DIR));
-  std::string key = fnv1a64(files[0].text + files[1].text + cxx + flags);
+  // The runtime library is linked into the solver: a rebuilt runtime (its size and time) is
+  // another key, or a cached solver would keep the old runtime's code.
+  std::error_code stat_error;
+  const std::string runtime = runtime_library();
+  const auto runtime_size = std::filesystem::file_size(runtime, stat_error);
+  const auto runtime_time = std::filesystem::last_write_time(runtime, stat_error).time_since_epoch().count();
+  std::string key = fnv1a64(files[0].text + files[1].text + cxx + flags + fmt::format("{}:{}:{}", runtime, runtime_size, runtime_time));
   std::filesystem::path dir = cache_dir() / (name + "-" + key);
   std::filesystem::path lib = dir / ("lib" + name + ".so");
   if (!std::filesystem::exists(lib)) build_library(files, dir, lib, cxx, flags, model_path, name, log);

@@ -10,6 +10,25 @@
 
 namespace eomc::rt {
 
+namespace {
+
+// a . b with four partial sums: the factorization's inner loop is a dot product, and one running
+// sum is a chain of dependent adds (latency-bound: at n = 80 it was 70 % of the rhs).
+inline double dot(const double* a, const double* b, int n) {
+  double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+  int k = 0;
+  for (; k + 4 <= n; k += 4) {
+    s0 += a[k] * b[k];
+    s1 += a[k + 1] * b[k + 1];
+    s2 += a[k + 2] * b[k + 2];
+    s3 += a[k + 3] * b[k + 3];
+  }
+  for (; k < n; ++k) s0 += a[k] * b[k];
+  return (s0 + s1) + (s2 + s3);
+}
+
+}  // namespace
+
 int ldlt_factor(int n, double* A, double* d) {
   for (int j = 0; j < n; ++j) {
     double* Lj = A + packed_index(j, 0);
@@ -26,9 +45,7 @@ int ldlt_factor(int n, double* A, double* d) {
     // Rows below: A_ij - sum_k (L_ik d_k) L_jk, left as L_ij d_j for row i's own pass.
     for (int i = j + 1; i < n; ++i) {
       double* Li = A + packed_index(i, 0);
-      double s = Li[j];
-      for (int k = 0; k < j; ++k) s -= Li[k] * Lj[k];
-      Li[j] = s;
+      Li[j] -= dot(Li, Lj, j);
     }
   }
   return -1;
@@ -36,10 +53,7 @@ int ldlt_factor(int n, double* A, double* d) {
 
 void ldlt_solve(int n, const double* L, const double* d, double* b) {
   for (int i = 0; i < n; ++i) {
-    const double* Li = L + packed_index(i, 0);
-    double s = b[i];
-    for (int k = 0; k < i; ++k) s -= Li[k] * b[k];
-    b[i] = s;
+    b[i] -= dot(L + packed_index(i, 0), b, i);
   }
   for (int i = 0; i < n; ++i) b[i] /= d[i];
   for (int i = n - 1; i >= 0; --i) {

@@ -239,9 +239,18 @@ int TapeBuilder::trig(bool sine, const ex& arg) {
     const auto first = std::find_if(terms.begin(), terms.end(), [](const auto& t) { return t.first > 0; });
     const ex a = terms.size() == 1 ? first->second : first->first * first->second;
     const ex b = arg - a;
-    const int sa = trig(true, a), ca = trig(false, a), sb = trig(true, b), cb = trig(false, b);
-    result = sine ? binary(TapeOp::add, binary(TapeOp::mul, sa, cb), binary(TapeOp::mul, ca, sb))
-                  : binary(TapeOp::sub, binary(TapeOp::mul, ca, cb), binary(TapeOp::mul, sa, sb));
+    // B with only negative terms is read as A - C (C = -B), without negated sines.
+    bool minus = terms.size() > 1;
+    for (const auto& t : terms)
+      if (&t != &*first && t.first > 0) minus = false;
+    const ex c = minus ? -b : b;
+    const int sa = trig(true, a), ca = trig(false, a), sc = trig(true, c), cc = trig(false, c);
+    if (!minus)
+      result = sine ? binary(TapeOp::add, binary(TapeOp::mul, sa, cc), binary(TapeOp::mul, ca, sc))
+                    : binary(TapeOp::sub, binary(TapeOp::mul, ca, cc), binary(TapeOp::mul, sa, sc));
+    else
+      result = sine ? binary(TapeOp::sub, binary(TapeOp::mul, sa, cc), binary(TapeOp::mul, ca, sc))
+                    : binary(TapeOp::add, binary(TapeOp::mul, ca, cc), binary(TapeOp::mul, sa, sc));
   }
   memo.emplace(arg, result);
   return result;

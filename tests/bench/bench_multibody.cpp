@@ -49,6 +49,8 @@ void run_eomc(benchmark::State& st, std::shared_ptr<eomc::rt::MultibodyModel> mo
     benchmark::DoNotOptimize(dx.data());
     benchmark::ClobberMemory();
   }
+  // The cart's acceleration, printed beside every engine's: the same mechanism and state.
+  st.counters["cart_acc"] = dx[static_cast<size_t>(n + 1)];
 }
 
 #ifdef EOMC_BENCH_MUJOCO
@@ -95,6 +97,7 @@ void run_mujoco(benchmark::State& st, int n) {
     benchmark::DoNotOptimize(d->qacc);
     benchmark::ClobberMemory();
   }
+  st.counters["cart_acc"] = d->qacc[0];
   mj_deleteData(d);
   mj_deleteModel(m);
 }
@@ -104,7 +107,9 @@ void run_mujoco(benchmark::State& st, int n) {
 void run_simbody(benchmark::State& st, int n) {
   const std::vector<double> x = state(n);
   SimbodyChain* chain = simbody_chain_create(n, cart_mass, bob_mass, link_length, gravity, force, x.data(), x.data() + n + 1);
-  for (auto _ : st) benchmark::DoNotOptimize(simbody_chain_accelerations(chain));
+  double cart = 0;
+  for (auto _ : st) benchmark::DoNotOptimize(cart = simbody_chain_accelerations(chain));
+  st.counters["cart_acc"] = cart;
   simbody_chain_destroy(chain);
 }
 #endif

@@ -49,6 +49,8 @@ void run_eomc(benchmark::State& st, std::shared_ptr<eomc::rt::MultibodyModel> mo
     benchmark::DoNotOptimize(dx.data());
     benchmark::ClobberMemory();
   }
+  // The cart's acceleration, printed beside every engine's: the same mechanism and state.
+  st.counters["cart_acc"] = dx[static_cast<size_t>(n + 1)];
 }
 
 #ifdef EOMC_BENCH_MUJOCO
@@ -95,6 +97,7 @@ void run_mujoco(benchmark::State& st, int n) {
     benchmark::DoNotOptimize(d->qacc);
     benchmark::ClobberMemory();
   }
+  st.counters["cart_acc"] = d->qacc[0];
   mj_deleteData(d);
   mj_deleteModel(m);
 }
@@ -104,17 +107,30 @@ void run_mujoco(benchmark::State& st, int n) {
 void run_simbody(benchmark::State& st, int n) {
   const std::vector<double> x = state(n);
   SimbodyChain* chain = simbody_chain_create(n, cart_mass, bob_mass, link_length, gravity, force, x.data(), x.data() + n + 1);
-  for (auto _ : st) benchmark::DoNotOptimize(simbody_chain_accelerations(chain));
+  double cart = 0;
+  for (auto _ : st) benchmark::DoNotOptimize(cart = simbody_chain_accelerations(chain));
+  st.counters["cart_acc"] = cart;
   simbody_chain_destroy(chain);
 }
 #endif
 
 }  // namespace
 
+// The chain lengths: EOMC_BENCH_SIZES="5,10" runs fewer (each emitted solver is compiled, or
+// found in the cache, before the cases run: the n = 80 one takes minutes to compile at -O2).
+std::vector<int> sizes() {
+  const char* e = std::getenv("EOMC_BENCH_SIZES");
+  if (!e || !*e) return {5, 10, 20, 40, 80};
+  std::vector<int> out;
+  std::stringstream ss(e);
+  for (std::string item; std::getline(ss, item, ',');) out.push_back(std::stoi(item));
+  return out;
+}
+
 int main(int argc, char** argv) {
   setenv("EOMC_CACHE_DIR", EOMC_BENCH_CACHE, 0);
   std::vector<std::shared_ptr<eomc::rt::MultibodyModel>> keep;
-  for (int n : {5, 10, 20, 40, 80}) {
+  for (int n : sizes()) {
     const eomc::MultibodyEquations eq = eomc::test::n_link_pendulum_on_cart(n);
     std::ostringstream log;
     auto emitted = eomc::compile_and_load_multibody(eq, eq.model_name, eq.model_name, log);

@@ -111,6 +111,41 @@ assert M.shape == ({}, {})
 }
 BENCHMARK(BM_SympyLagrangeTractor)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
+// Large motion (issue 22): the n-link pendulum on a cart (models/gen_pendulum_cart.py), derive +
+// check as a whole process, against SymPy's KanesMethod deriving the same model
+// (sympy.physics.mechanics.models.n_link_pendulum_on_cart, its mass matrix and forcing) in the
+// same run. Goals: n = 20 under 0.5 s, n = 40 under 2 s, growth at most n^2. SymPy is skipped
+// without python3-sympy.
+std::string pendulum_cart_model(int n) {
+  const auto path = std::filesystem::temp_directory_path() / fmt::format("eomc_bench_pendulum_cart_n{}.toml", n);
+  if (std::system(fmt::format("python3 {}/models/gen_pendulum_cart.py {} > {}", EOMC_SOURCE_DIR, n, path.string()).c_str()) != 0)
+    return {};
+  return path.string();
+}
+
+void BM_CheckPendulumCartProcess(benchmark::State& state) {
+  const std::string model = pendulum_cart_model(static_cast<int>(state.range(0)));
+  if (model.empty()) {
+    state.SkipWithError("could not write the model (python3 models/gen_pendulum_cart.py)");
+    return;
+  }
+  run_process(state, fmt::format("{} check {} > /dev/null", EOMC_BINARY, model));
+}
+BENCHMARK(BM_CheckPendulumCartProcess)->Arg(5)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+void BM_SympyKanePendulumCart(benchmark::State& state) {
+  if (std::system("python3 -c 'import sympy' 2> /dev/null") != 0) {
+    state.SkipWithError("python3-sympy is not installed");
+    return;
+  }
+  const auto path = std::filesystem::temp_directory_path() / "eomc_bench_sympy_kane.py";
+  std::ofstream(path) << "import sys\nfrom sympy.physics.mechanics.models import n_link_pendulum_on_cart\n"
+                         "kane = n_link_pendulum_on_cart(int(sys.argv[1]), cart_force=True, joint_torques=False)\n"
+                         "M, f = kane.mass_matrix_full, kane.forcing_full\n";
+  run_process(state, fmt::format("python3 {} {}", path.string(), state.range(0)));
+}
+BENCHMARK(BM_SympyKanePendulumCart)->Arg(5)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
 // The tram bogie: the bond stage alone (geometric derivation of E, D, U, F, bond rows and the
 // exact elimination to W) against the whole derivation (bond stage, then both routes in the 23
 // generalized coordinates and the solve).

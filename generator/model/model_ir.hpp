@@ -75,6 +75,9 @@ struct Body {
   // Reference position of G in the global axes (optional): with it, eomc checks that the two
   // points of a connection coincide at equilibrium and knows the rigid motions of the model.
   std::optional<Vec3Text> position;
+  // How `eomc view` draws the body: "ellipsoid" or "box" of the body's mass and inertia (empty:
+  // an ellipsoid). Never in the equations.
+  std::string shape;
   SourceLoc loc;
   std::optional<ExprText> when;  // kept only when this condition holds (conditions.hpp)
 };

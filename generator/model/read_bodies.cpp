@@ -18,7 +18,7 @@ void ModelBuilder::read_bodies() {
     Body b;
     b.loc = r_.loc(n);
     r_.only_keys(t, {"name", "description", "mass", "inertia", "inertia_products", "translation",
-                     "rotation", "points", "position", "when"},
+                     "rotation", "points", "position", "shape", "when"},
                  "a body");
     b.name = r_.string_of(r_.need(t, "name", "a body", b.loc), "body name");
     b.loc = r_.loc(*t.get("name"));
@@ -35,6 +35,11 @@ void ModelBuilder::read_bodies() {
     b.translation = r_.vec3_of(r_.need(t, "translation", where, b.loc), where + " translation");
     b.rotation = r_.vec3_of(r_.need(t, "rotation", where, b.loc), where + " rotation");
     if (const toml::node* pos = t.get("position")) b.position = r_.vec3_of(*pos, where + " position");
+    if (const toml::node* sh = t.get("shape")) {  // how eomc view draws it; never in the equations
+      b.shape = r_.string_of(*sh, where + " shape");
+      if (b.shape != "ellipsoid" && b.shape != "box")
+        r_.fail(r_.loc(*sh), fmt::format("{} shape '{}': expected \"ellipsoid\" or \"box\"", where, b.shape));
+    }
     if (const toml::node* pts = t.get("points")) {
       for (auto [k, v] : r_.ordered(r_.table_of(*pts, where + " points"))) {
         Point p;

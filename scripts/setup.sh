@@ -7,8 +7,11 @@ packages=(build-essential cmake pkg-config ccache
           libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev
           libopenmpi-dev openmpi-bin
           pybind11-dev python3-dev python3-numpy python3-scipy python3-pytest
-          clang-14 libclang-rt-14-dev)  # scripts/fuzz.sh: libFuzzer is in clang's runtime (libclang_rt.fuzzer)
+          clang-14 libclang-rt-14-dev  # scripts/fuzz.sh: libFuzzer is in clang's runtime (libclang_rt.fuzzer)
+          nodejs chromium)             # eomc view: three.js from npm (below); its browser test in headless Chromium
 missing=()
+# Debian's nodejs comes without npm (its own package); a nodejs that bundles npm conflicts with it.
+command -v npm >/dev/null 2>&1 || packages+=(npm)
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
@@ -20,4 +23,16 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${missing[@]}"
 else
   echo "setup: all dependencies present"
+fi
+
+# three.js for eomc view, from the npm registry at the version third_party/npm/package-lock.json
+# pins (with its integrity hash); compiled into eomc at build time, nothing fetched later.
+npm_dir="$(cd "$(dirname "$0")/.." && pwd)/third_party/npm"
+pinned="$(sed -n 's/.*"three": *"\([^"]*\)".*/\1/p' "$npm_dir/package.json")"
+installed="$(sed -n 's/^ *"version": *"\([^"]*\)".*/\1/p' "$npm_dir/node_modules/three/package.json" 2>/dev/null | head -1)"
+if [ "$installed" != "$pinned" ]; then
+  echo "setup: npm ci in third_party/npm (three $pinned)"
+  (cd "$npm_dir" && npm ci --no-audit --no-fund --ignore-scripts)
+else
+  echo "setup: three $pinned present"
 fi

@@ -1,5 +1,5 @@
 # The generator: GiNaC side of eomc, one library per stage in the order of the data flow
-#   model -> derive -> check -> output -> analysis -> commands
+#   model -> derive -> check -> output -> analysis -> view -> commands
 # (runtime/ below all of them: every stage may use it). Each stage links only the stages below it, and each sees only
 # its own folder and theirs: headers are included as "stage/file.hpp" through an include view
 # per stage (a directory holding one link, to the stage's folder), so an include against the
@@ -69,11 +69,49 @@ target_compile_definitions(eomc_analysis PRIVATE
   EOMC_VERSION="${PROJECT_VERSION}"
   EOMC_EIGEN_INCLUDE_DIR="${eomc_eigen_include}")
 
+# The 3D view of a model, its modes and its runs: the scene as data and one self-contained HTML
+# page. three.js comes from the npm registry (third_party/npm, `npm ci` by scripts/setup.sh, its
+# version pinned in package-lock.json); it and the viewer script are compiled into the library,
+# so that eomc writes the same page from the build tree and installed, with no network.
+set(EOMC_THREE_DIR "${PROJECT_SOURCE_DIR}/third_party/npm/node_modules/three" CACHE PATH "the three npm package eomc view inlines")
+set(eomc_three_files ${EOMC_THREE_DIR}/build/three.module.min.js ${EOMC_THREE_DIR}/examples/jsm/controls/OrbitControls.js
+                     ${EOMC_THREE_DIR}/LICENSE ${EOMC_THREE_DIR}/package.json)
+foreach(f IN LISTS eomc_three_files)
+  if(NOT EXISTS ${f})
+    message(FATAL_ERROR "three.js is missing (${f}): run scripts/setup.sh, which runs `npm ci` in third_party/npm, "
+                        "or set EOMC_THREE_DIR to an installed three package")
+  endif()
+endforeach()
+file(READ ${EOMC_THREE_DIR}/package.json eomc_three_package)
+string(JSON eomc_three_version GET "${eomc_three_package}" version)
+file(READ ${PROJECT_SOURCE_DIR}/third_party/npm/package.json eomc_three_pin)
+string(JSON eomc_three_pinned GET "${eomc_three_pin}" dependencies three)
+if(NOT eomc_three_version STREQUAL eomc_three_pinned)
+  message(FATAL_ERROR "three.js ${eomc_three_version} is installed, third_party/npm pins ${eomc_three_pinned}: run scripts/setup.sh")
+endif()
+set(eomc_three_version_file ${CMAKE_CURRENT_BINARY_DIR}/three_version.txt)
+file(CONFIGURE OUTPUT ${eomc_three_version_file} CONTENT "${eomc_three_version}\n")
+set(eomc_view_assets ${CMAKE_CURRENT_BINARY_DIR}/view_assets.cpp)
+add_custom_command(
+  OUTPUT ${eomc_view_assets}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${eomc_view_assets} -DNAMESPACE=eomc::detail
+          "-DFILES=three_module_js=${EOMC_THREE_DIR}/build/three.module.min.js;orbit_controls_js=${EOMC_THREE_DIR}/examples/jsm/controls/OrbitControls.js;three_license=${EOMC_THREE_DIR}/LICENSE;three_version_text=${eomc_three_version_file};viewer_js=${CMAKE_CURRENT_SOURCE_DIR}/view/viewer.js"
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
+  DEPENDS ${eomc_three_files} ${eomc_three_version_file} ${CMAKE_CURRENT_SOURCE_DIR}/view/viewer.js ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
+  COMMENT "Embedding three.js ${eomc_three_version} and the viewer script"
+  VERBATIM)
+find_package(nlohmann_json 3 REQUIRED)
+eomc_stage(view
+  SOURCES view_scene.cpp view_layout.cpp view_html.cpp
+  BELOW analysis)
+target_sources(eomc_view PRIVATE ${eomc_view_assets})
+target_link_libraries(eomc_view PRIVATE nlohmann_json::nlohmann_json)
+
 # The command line: one file per subcommand (its options, then the analysis, then its files).
 eomc_stage(commands
   SOURCES command_options.cpp print_command.cpp check_command.cpp emit_command.cpp simulate_command.cpp study_command.cpp
-          stress_report.cpp modes_command.cpp sweep_command.cpp frf_command.cpp psd_command.cpp statics_command.cpp cli.cpp
-  BELOW analysis
+          stress_report.cpp modes_command.cpp sweep_command.cpp frf_command.cpp psd_command.cpp statics_command.cpp view_command.cpp cli.cpp
+  BELOW view
   PUBLIC_LIBS CLI11::CLI11)
 target_compile_definitions(eomc_commands PRIVATE EOMC_VERSION="${PROJECT_VERSION}")
 

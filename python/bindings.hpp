@@ -32,5 +32,6 @@ void expose_pipeline(py::module_& m);     // derive/pipeline.hpp: eomc.derive
 void expose_check(py::module_& m);        // check/check_derivation.hpp: eomc.check
 void expose_modes(py::module_& m);        // analysis/modes.hpp: eomc.modes
 void expose_simulation(py::module_& m);   // analysis/simulation.hpp: eomc.simulate
+void expose_view(py::module_& m);         // view/view_html.hpp: eomc.view
 
 }  // namespace eomc::python

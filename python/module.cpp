@@ -16,4 +16,5 @@ PYBIND11_MODULE(eomc, m) {
   ep::expose_check(m);
   ep::expose_modes(m);
   ep::expose_simulation(m);
+  ep::expose_view(m);
 }

@@ -42,7 +42,8 @@ add_executable(eomc_tests
   models/test_tractor.cpp
   models/test_shuttle.cpp
   models/test_tram.cpp
-  commands/test_simulate_files.cpp)
+  commands/test_simulate_files.cpp
+  view/test_view_scene.cpp)
 target_link_libraries(eomc_tests PRIVATE eomc_generator eomc_runtime eomc_model_tractor GTest::gtest_main nlohmann_json::nlohmann_json)
 target_include_directories(eomc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support ${CMAKE_CURRENT_SOURCE_DIR})  # and "bench/..."
 target_compile_definitions(eomc_tests PRIVATE
@@ -58,6 +59,19 @@ add_test(NAME output.SameBytesAcrossRuns
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output/same_bytes_across_runs.sh $<TARGET_FILE:eomc> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/same_bytes_scratch)
 set_tests_properties(output.SameBytesAcrossRuns PROPERTIES TIMEOUT 600)
+
+# eomc view in Debian's headless Chromium: three pages load with no console error and their
+# screenshots match tests/data/view/ (tests/view/browser_test.py; about 30 s).
+find_program(EOMC_CHROMIUM NAMES chromium chromium-browser)
+find_package(Python3 COMPONENTS Interpreter)
+if(EOMC_CHROMIUM AND Python3_Interpreter_FOUND)
+  add_test(NAME view.Browser
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/view/browser_test.py $<TARGET_FILE:eomc> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/view_scratch)
+  set_tests_properties(view.Browser PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "[1-9][0-9]* passed, 0 failed")
+else()
+  message(WARNING "chromium not found: the browser test of eomc view (view.Browser) is not added; scripts/setup.sh installs it")
+endif()
 
 # Sweeps and studies under MPI (when eomc was built with it): the same bytes on two ranks.
 if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)

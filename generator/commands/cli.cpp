@@ -20,7 +20,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
                                                 GINACLIB_MINOR_VERSION, GINACLIB_MICRO_VERSION));
   const Subcommand subcommands[] = {add_print_command(app), add_check_command(app), add_emit_command(app),
                                     add_simulate_command(app), add_modes_command(app), add_frf_command(app),
-                                    add_psd_command(app), add_statics_command(app)};
+                                    add_psd_command(app), add_statics_command(app), add_view_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

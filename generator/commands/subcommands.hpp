@@ -14,5 +14,6 @@ Subcommand add_modes_command(CLI::App& app);     // modes_command.cpp (sweeps: s
 Subcommand add_frf_command(CLI::App& app);       // frf_command.cpp
 Subcommand add_psd_command(CLI::App& app);       // psd_command.cpp
 Subcommand add_statics_command(CLI::App& app);   // statics_command.cpp
+Subcommand add_view_command(CLI::App& app);      // view_command.cpp
 
 }  // namespace eomc

@@ -31,7 +31,7 @@ int view_command(const ViewOptions& o, std::ostream& out, std::ostream& err) {
   const std::string name =
       req.scenario_path.empty() ? "view.html" : fmt::format("view_{}.html", std::filesystem::path(req.scenario_path).stem().string());
   write_files_atomically({{dir / name, html}});  // whole or not at all, also on SIGINT/SIGTERM
-  out << fmt::format("eomc view: wrote {} ({} kB; three.js r{} inlined, opens with no network)\n", (dir / name).string(),
+  out << fmt::format("eomc view: wrote {} ({} kB; three.js {} inlined, opens with no network)\n", (dir / name).string(),
                      (html.size() + 512) / 1024, three_version());
   return exit_ok;
 }

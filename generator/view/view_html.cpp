@@ -180,7 +180,7 @@ std::string view_html(const Scene& scene) {
   std::string out;
   out += "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
   out += fmt::format("<title>eomc view: {}</title>\n", html_text(scene.name));
-  out += fmt::format("<!-- Written by eomc view from {}. Inlined: three.js r{} and its OrbitControls (MIT licence, below), "
+  out += fmt::format("<!-- Written by eomc view from {}. Inlined: three.js {} and its OrbitControls (MIT licence, below), "
                      "and eomc's viewer. Opens with no network. -->\n",
                      html_text(scene.model_file), html_text(three_version()));
   out += fmt::format("<style>{}</style>\n</head>\n<body style=\"margin:0\">\n", style);

@@ -23,7 +23,7 @@ namespace {
 struct Link {
   int rank;            // 0 connection, 1 beam section, 2 two-node beam, 3 spring on points, 4 on coordinates
   size_t a, b;         // bodies
-  Eigen::Vector3d ab;  // G_b - G_a when implied exactly; for rank 4 the size is set when placing
+  Eigen::Vector3d ab;  // G_b - G_a when implied exactly; for rank 4 the direction from a to b
 };
 
 Eigen::Vector3d unit(int axis) {
@@ -102,9 +102,9 @@ void lay_out(SceneCase& c, const Derivation& d) {
       // Along the beam: across the lateral motion of its first node and its rotation axis.
       const SceneBody& A = c.bodies[size_t(a)];
       Eigen::Vector3d lateral = Eigen::Vector3d::Zero(), turn = Eigen::Vector3d::Zero();
+      const GiNaC::ex x0 = d.symbols->parse(b2->dofs[0], scope_parameters | scope_coordinates, "a beam dof");
+      const GiNaC::ex x1 = d.symbols->parse(b2->dofs[1], scope_parameters | scope_coordinates, "a beam dof");
       for (size_t q = 0; q < c.coordinates.size(); ++q) {
-        const GiNaC::ex x0 = d.symbols->parse(b2->dofs[0], scope_parameters | scope_coordinates, "a beam dof");
-        const GiNaC::ex x1 = d.symbols->parse(b2->dofs[1], scope_parameters | scope_coordinates, "a beam dof");
         if (x0.has(d.symbols->x(q))) lateral += A.T.col(static_cast<Eigen::Index>(q)).cwiseAbs();
         if (x1.has(d.symbols->x(q))) turn += A.R.col(static_cast<Eigen::Index>(q)).cwiseAbs();
       }
@@ -117,7 +117,19 @@ void lay_out(SceneCase& c, const Derivation& d) {
       const double l = 0.5 * std::max(size_of(size_t(a)), size_of(size_t(b)));
       links.push_back({3, size_t(a), size_t(b), se->ends[0].r + l * se->sign * unit(std::max(se->axis, 0)) - se->ends[1].r});
     } else {
-      links.push_back({4, size_t(a), size_t(b), Eigen::Vector3d::Zero()});
+      // Written on coordinates only: along the motion its coordinates give the two bodies (a
+      // spring on z2 - z1 stacks body2 above body1 along Z), else across up and its axis.
+      Eigen::Vector3d motion = Eigen::Vector3d::Zero();
+      const Spring* spring = std::get_if<Spring>(&me.kind);
+      if (spring && spring->deflection) {
+        const GiNaC::ex x = d.symbols->parse(*spring->deflection, scope_parameters | scope_coordinates | scope_road_inputs, "a deflection");
+        for (size_t q = 0; q < c.coordinates.size(); ++q)
+          if (x.has(d.symbols->x(q)))
+            motion += c.bodies[size_t(a)].T.col(static_cast<Eigen::Index>(q)).cwiseAbs() + c.bodies[size_t(b)].T.col(static_cast<Eigen::Index>(q)).cwiseAbs();
+      }
+      Eigen::Vector3d dir = motion.norm() > 0 ? unit(dominant_axis(motion)) : across(c.up, se->axis >= 0 ? unit(se->axis) : Eigen::Vector3d::Zero());
+      if (std::fabs(dir.dot(c.up)) > 0.5) dir = c.up;
+      links.push_back({4, size_t(a), size_t(b), dir});
     }
   }
 
@@ -130,14 +142,8 @@ void lay_out(SceneCase& c, const Derivation& d) {
         for (const Link& l : links) {
           if (l.rank > rank || placed[l.a] == placed[l.b]) continue;
           const size_t from = placed[l.a] ? l.a : l.b, to = placed[l.a] ? l.b : l.a;
-          Eigen::Vector3d step = l.ab;
-          if (l.rank == 4) {
-            const SceneElement* se = nullptr;
-            for (const SceneElement& e : c.elements)
-              if ((body_index(e.ends[0].body) == long(l.a) && body_index(e.ends[1].body) == long(l.b))) se = &e;
-            const Eigen::Vector3d axis = se && se->axis >= 0 ? unit(se->axis) : Eigen::Vector3d::Zero();
-            step = 1.2 * (size_of(l.a) + size_of(l.b)) * across(c.up, axis);
-          }
+          // Rank 4 holds a direction: the bodies a little more than their sizes apart along it.
+          const Eigen::Vector3d step = l.rank == 4 ? Eigen::Vector3d(1.2 * (size_of(l.a) + size_of(l.b)) * l.ab) : l.ab;
           c.bodies[to].G = c.bodies[from].G + (to == l.b ? step : Eigen::Vector3d(-step));
           placed[to] = true;
           grew = true;

@@ -366,6 +366,33 @@ export function start(root, scene) {
     } else {
       listBox.append(el('p', {}, 'no events'));
     }
+    // Road profiles: each road input's history as a line through its ground end, along the
+    // forward axis (the run has no speed: the whole run spans one model size), moving under it.
+    const up = vec(c.up);
+    const forward = Math.abs(up.x) > 0.5 ? new THREE.Vector3(0, 1, 0) : new THREE.Vector3(1, 0, 0);
+    const profiles = [];
+    for (const x of current.elements) {
+      const end = x.e.ends.find((e) => e.body === '' && e.input && r.inputs[e.input]);
+      if (!end || x.e.axis < 0) continue;
+      const geometry = new THREE.BufferGeometry();
+      geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(3 * n), 3));
+      const line = new THREE.Line(geometry, new THREE.LineBasicMaterial({ color: 0x8a6d3b }));
+      current.group.add(line);
+      profiles.push({ line, end, e: x.e, v: r.inputs[end.input] });
+    }
+    function drawProfiles() {
+      const span = c.scale / (t1 - t0 || 1);
+      for (const p of profiles) {
+        const a = p.line.geometry.attributes.position;
+        for (let k = 0; k < n; ++k) {
+          const q = vec(p.end.r).add(forward.clone().multiplyScalar((r.t[k] - clock) * span));
+          q.setComponent(p.e.axis, q.getComponent(p.e.axis) + p.e.sign * p.v[k] * exaggeration);
+          a.setXYZ(k, q.x, q.y, q.z);
+        }
+        a.needsUpdate = true;
+        p.line.geometry.computeBoundingSphere();
+      }
+    }
     const canvas = el('canvas');
     plotBox.append(canvas);
     plotBox.style.display = 'block';
@@ -382,8 +409,9 @@ export function start(root, scene) {
       const q = r.q[lo].map((v, k) => (v + w * (r.q[hi][k] - v)) * exaggeration);
       const inputs = {};
       for (const [name, v] of Object.entries(r.inputs)) inputs[name] = v[lo] + w * (v[hi] - v[lo]);
-      current.lifted = new Set(r.loss.filter((l) => clock >= l.from && clock <= l.to).map((l) => l.contact.replace(/\.in_contact$/, '')));
+      current.lifted = new Set(r.loss.filter((l) => clock >= l.from && clock <= l.to).map((l) => l.contact.replace(/( contact|\.in_contact)$/, '')));
       pose(q, inputs);
+      drawProfiles();
       readout.textContent = `t = ${clock.toFixed(3)} s of ${fmt(t1, 3)} s`;
       drawPlot(canvas, series[parseInt(columnSelect.value)] ?? series[0], clock, r, t0, t1);
     };

@@ -61,7 +61,7 @@ class Browser:
             os.dup2(from_child_w, 4)
 
         self.proc = subprocess.Popen(args, pass_fds=(3, 4), preexec_fn=fds, stdout=subprocess.DEVNULL,
-                                     stderr=subprocess.DEVNULL, close_fds=False)
+                                     stderr=subprocess.DEVNULL)
         os.close(to_child_r)
         os.close(from_child_w)
         self.buffer = b""
@@ -111,7 +111,7 @@ class Browser:
 
 def open_page(browser, url):
     """Opens url in a new tab; returns (session, target, problems) once the viewer reports."""
-    target = browser.send("Target.createTarget", {"url": "about:blank", "width": WIDTH, "height": HEIGHT})["targetId"]
+    target = browser.send("Target.createTarget", {"url": "about:blank"})["targetId"]
     session = browser.send("Target.attachToTarget", {"targetId": target, "flatten": True})["sessionId"]
     for domain in ("Page.enable", "Runtime.enable", "Log.enable"):
         browser.send(domain, session=session)
@@ -125,7 +125,7 @@ def open_page(browser, url):
         status = browser.send("Runtime.evaluate", {
             "expression": "document.querySelector('.eomc-view') ? document.querySelector('.eomc-view').dataset.status : 'no page'",
             "returnByValue": True}, session=session)["result"].get("value", "")
-        if status != "loading":
+        if status not in ("loading", "no page"):  # "no page": the navigation has not committed yet
             break
         time.sleep(0.2)
     problems = []

@@ -147,7 +147,7 @@ TEST(ViewHtml, PageIsSelfContained) {
   const std::string html = eomc::view_html(scene);
   EXPECT_EQ(html.rfind("<!doctype html>", 0), 0u);
   EXPECT_NE(html.find("The MIT License"), std::string::npos);
-  EXPECT_NE(html.find("three.js r" + eomc::three_version()), std::string::npos);
+  EXPECT_NE(html.find("three.js " + eomc::three_version()), std::string::npos);
   EXPECT_NE(html.find("export function start(root, scene)"), std::string::npos);
   for (const char* outside : {"src=\"http", "href=\"http", "import(\"http", "from \"http", "from 'http"})
     EXPECT_EQ(html.find(outside), std::string::npos) << outside;

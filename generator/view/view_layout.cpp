@@ -68,14 +68,15 @@ void lay_out(SceneCase& c, const Derivation& d) {
   };
   auto size_of = [&](size_t b) { return c.bodies[b].half_size.maxCoeff(); };
 
-  // Drawn up: against gravity, else away from the ground along the ground springs, else +Z.
+  // Drawn up: against gravity, else +Z or -Z: away from the ground along the Z ground springs
+  // (the tractor's tyres below their wheels' G in its Z-down axes), else +Z.
   Eigen::Vector3d down = Eigen::Vector3d::Zero();
   if (d.model->gravity) {
     for (int i = 0; i < 3; ++i) down[i] = number(d, (*d.model->gravity)[static_cast<size_t>(i)], values);
   } else {
     for (const SceneElement& e : c.elements)
       for (int k = 0; k < 2; ++k)
-        if (e.ends[k].body.empty() && !e.ends[1 - k].body.empty() && e.axis >= 0) {
+        if (e.ends[k].body.empty() && !e.ends[1 - k].body.empty() && e.axis == 2) {  // Z only: a lateral anchor says nothing
           const double along = e.ends[1 - k].r[e.axis];
           if (along != 0) down += (along > 0 ? 1.0 : -1.0) * unit(e.axis);
         }

@@ -26,7 +26,7 @@ def test_view_returns_the_modes_page(paths):
 
 
 def test_view_of_a_run_and_its_modes(paths):
-    html = eomc.view(paths["tractor"], paths["bump"], modes=True, set={"EI": 1.0e7})
+    html = eomc.view(paths["tractor"], paths["bump"], modes=True, set={"M5": 130})
     scene = scene_of(html)
     assert [c["name"] for c in scene["cases"]] == ["soft", "stiff"]
     assert all("run" in c and "modes" in c for c in scene["cases"])

@@ -128,16 +128,24 @@ TEST(ViewScene, RunFramesAreTheSimulatedCoordinates) {
   // x10 in the output rows at t = 0.3 s against the frames at the same time.
   const auto col = std::find(soft.run.columns.begin(), soft.run.columns.end(), "x10") - soft.run.columns.begin();
   const auto q = std::find(soft.coordinates.begin(), soft.coordinates.end(), "x10") - soft.coordinates.begin();
+  int matched = 0;
   for (const auto& row : soft.run.rows)
     for (size_t f = 0; f < soft.run.t.size(); ++f)
-      if (std::fabs(soft.run.t[f] - row[0]) < 1e-12) EXPECT_NEAR(soft.run.q(static_cast<Eigen::Index>(f), q), row[static_cast<size_t>(col) + 1], 1e-12);
+      if (std::fabs(soft.run.t[f] - row[0]) < 1e-12) {
+        EXPECT_NEAR(soft.run.q(static_cast<Eigen::Index>(f), q), row[static_cast<size_t>(col) + 1], 1e-12);
+        ++matched;
+      }
+  EXPECT_GT(matched, 40);
   ASSERT_EQ(soft.run.inputs.count("y33"), 1u);
   bool moved = false;
   for (const eomc::SceneElement& e : soft.elements)
     for (const eomc::SceneEnd& end : e.ends) moved = moved || end.input == "y33";
   EXPECT_TRUE(moved);
-  for (size_t f = 0; f < soft.run.t.size(); ++f)
-    if (soft.run.t[f] > 0.1 && soft.run.t[f] < 0.6) EXPECT_NEAR(soft.run.inputs.at("y33")[f], -0.416 * std::sin(4.61 * soft.run.t[f]), 1e-12);
+  for (size_t f = 0; f < soft.run.t.size(); ++f) {
+    if (soft.run.t[f] > 0.1 && soft.run.t[f] < 0.6) {
+      EXPECT_NEAR(soft.run.inputs.at("y33")[f], -0.416 * std::sin(4.61 * soft.run.t[f]), 1e-12);
+    }
+  }
 }
 
 // The page carries three.js, its licence, the viewer and the scene, and loads nothing from outside.

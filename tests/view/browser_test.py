@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """eomc view in a real browser: Debian's headless Chromium opens each page that `eomc view` wrote,
 the page must say data-status="ready" with no console error, no uncaught exception and no failed
-load, and a screenshot at a fixed frame (URL hash) must match the stored image within a tolerance.
+load, the mouse over a body must show its name, and a screenshot at a fixed frame (URL hash) must match the stored image within a tolerance.
 
 Usage: browser_test.py EOMC SOURCE_DIR SCRATCH_DIR [--update]  (--update rewrites the stored images)
 
@@ -33,6 +33,17 @@ CASES = [
                        "--set", "level5=0.983", "--set", "level7=0.983"], "#mode=SLOSH&t=0.25&paused&ex=1"),
     ("tractor_bump", ["models/tractor.toml", "models/tractor/bump.toml"], "#case=soft&t=0.34&paused&ex=3&plot=x10"),
 ]
+
+
+# The mouse over the tractor's chassis (in the stored screenshot) names it.
+HOVER = {"tractor_mode1": (800, 320, "M5: main chassis")}
+
+
+def hover(browser, session, x, y):
+    browser.send("Input.dispatchMouseEvent", {"type": "mouseMoved", "x": x, "y": y}, session=session)
+    return browser.send("Runtime.evaluate", {
+        "expression": "(() => { const t = document.querySelector('.eomc-tip'); return t.style.display === 'block' ? t.textContent : ''; })()",
+        "returnByValue": True}, session=session)["result"].get("value", "")
 
 
 def find_chromium():
@@ -206,6 +217,13 @@ def main():
             url = "file://" + os.path.join(out, page) + fragment
             session, target, problems = open_page(browser, url)
             shot = base64.b64decode(browser.send("Page.captureScreenshot", {"format": "png"}, session=session)["data"])
+            if name in HOVER and not problems:  # after the screenshot: the name box would be in it
+                x, y, expected = HOVER[name]
+                label = hover(browser, session, x, y)
+                if expected not in label:
+                    problems.append(f"hover at ({x}, {y}) shows {label!r}, not a name with {expected!r}")
+                else:
+                    print(f"{name}: hover at ({x}, {y}) names {label!r}")
             browser.send("Target.closeTarget", {"targetId": target})
             with open(os.path.join(scratch, name + ".png"), "wb") as f:
                 f.write(shot)

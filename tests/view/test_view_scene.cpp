@@ -1,13 +1,15 @@
 // The scene of eomc view against the derivation: body kinematics rebuild the derived mass matrix,
 // mode shapes are run_modes's eigenvectors, positions are the model's, the layout keeps
-// connections closed, and the page inlines everything it needs.
+// connections closed, the page inlines everything it needs, and the command writes it or nothing.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "analysis/modes.hpp"
+#include "commands/cli.hpp"
 #include "derive/solve.hpp"
 #include "test_helpers.hpp"
 #include "view/view_html.hpp"
@@ -164,6 +166,35 @@ TEST(ViewHtml, PageIsSelfContained) {
   const nlohmann::json j = nlohmann::json::parse(html.substr(start, html.find("</script>", start) - start));
   EXPECT_EQ(j["name"], "quarter_car");
   EXPECT_EQ(j["cases"][0]["modes"].size(), 2u);
+}
+
+}  // namespace
+
+namespace {
+
+int view_cli(const std::vector<std::string>& args, std::string& err_text) {
+  std::vector<const char*> argv{"eomc", "view"};
+  for (const auto& a : args) argv.push_back(a.c_str());
+  std::ostringstream out, err;
+  const int code = eomc::run_cli(static_cast<int>(argv.size()), argv.data(), out, err);
+  err_text = err.str();
+  return code;
+}
+
+// eomc view writes its one page, or, on a located error, nothing and a non-zero exit code.
+TEST(ViewCommand, WritesThePageOrNothing) {
+  const std::filesystem::path dir = scratch_dir("view_command");
+  std::string err;
+  ASSERT_EQ(view_cli({data_path("models/quarter_car.toml"), "-o", (dir / "ok").string()}, err), 0) << err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "ok" / "view.html"));
+  ASSERT_EQ(view_cli({data_path("models/quarter_car.toml"), data_path("models/quarter_car_step.toml"), "-o", (dir / "ok").string()}, err), 0) << err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "ok" / "view_quarter_car_step.html"));
+  // A scenario of another model: located at its line and column, exit code 2, no file.
+  EXPECT_EQ(view_cli({data_path("models/quarter_car.toml"), source_path("models/tractor/bump.toml"), "-o", (dir / "bad").string()}, err), 2);
+  EXPECT_NE(err.find("bump.toml:16:9: error:"), std::string::npos) << err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad"));
+  EXPECT_EQ(view_cli({data_path("models/quarter_car.toml"), "--set", "nope=1", "-o", (dir / "bad").string()}, err), 1);
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad"));
 }
 
 }  // namespace

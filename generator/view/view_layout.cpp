@@ -134,6 +134,57 @@ void lay_out(SceneCase& c, const Derivation& d) {
     }
   }
 
+  // An element tied to one body and otherwise to massless nodes (the shuttle's lateral slosh
+  // springs on a shell node): its body goes beside the bodies the node's other elements move.
+  {
+    auto moves = [&](size_t b, size_t q) {
+      return c.bodies[b].T.col(static_cast<Eigen::Index>(q)).norm() != 0 || c.bodies[b].R.col(static_cast<Eigen::Index>(q)).norm() != 0;
+    };
+    std::map<size_t, std::vector<size_t>> node_bodies;  // massless node -> bodies of the elements on it
+    struct Lone {
+      size_t body;
+      std::vector<size_t> nodes;
+      Eigen::Vector3d motion;
+    };
+    std::vector<Lone> lone;
+    const unsigned scope = scope_parameters | scope_coordinates | scope_road_inputs | scope_load_inputs;
+    for (const Element& me : d.model->elements) {
+      std::vector<const ExprText*> texts;
+      if (const auto* s = std::get_if<Spring>(&me.kind); s && s->deflection) texts.push_back(&*s->deflection);
+      if (const auto* t = std::get_if<Torsion>(&me.kind); t && t->twist) texts.push_back(&*t->twist);
+      if (const auto* b2 = std::get_if<Beam2>(&me.kind))
+        for (const ExprText& x : b2->dofs) texts.push_back(&x);
+      std::vector<size_t> bodies, nodes;
+      Eigen::Vector3d motion = Eigen::Vector3d::Zero();
+      for (const ExprText* text : texts) {
+        const GiNaC::ex x = d.symbols->parse(*text, scope, "an element's coordinates");
+        for (size_t q = 0; q < c.coordinates.size(); ++q) {
+          if (!x.has(d.symbols->x(q))) continue;
+          bool any = false;
+          for (size_t b = 0; b < c.bodies.size(); ++b)
+            if (moves(b, q)) {
+              any = true;
+              if (std::find(bodies.begin(), bodies.end(), b) == bodies.end()) bodies.push_back(b);
+              motion += c.bodies[b].T.col(static_cast<Eigen::Index>(q)).cwiseAbs();
+            }
+          if (!any) nodes.push_back(q);
+        }
+      }
+      for (size_t q : nodes)
+        for (size_t b : bodies)
+          if (std::find(node_bodies[q].begin(), node_bodies[q].end(), b) == node_bodies[q].end()) node_bodies[q].push_back(b);
+      if (bodies.size() == 1 && !nodes.empty()) lone.push_back({bodies[0], nodes, motion});
+    }
+    for (const Lone& l : lone)
+      for (size_t q : l.nodes)
+        for (size_t b : node_bodies[q]) {
+          if (b == l.body) continue;
+          Eigen::Vector3d dir = l.motion.norm() > 0 ? unit(dominant_axis(l.motion)) : across(c.up, Eigen::Vector3d::Zero());
+          if (std::fabs(dir.dot(c.up)) > 0.5) dir = c.up;
+          links.push_back({4, b, l.body, dir});
+        }
+  }
+
   std::vector<bool> placed(c.bodies.size());
   for (size_t i = 0; i < c.bodies.size(); ++i) placed[i] = c.bodies[i].positioned;
   auto place_from_links = [&] {

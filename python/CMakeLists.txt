@@ -5,9 +5,10 @@
 pybind11_add_module(eomc_python MODULE module.cpp bindings.cpp model/expose_model_error.cpp derive/expose_pipeline.cpp
                     check/expose_check.cpp analysis/expose_modes.cpp analysis/expose_simulation.cpp
                     analysis/expose_statics.cpp analysis/expose_frequency_response.cpp analysis/expose_psd.cpp
-                    analysis/expose_sweep.cpp analysis/expose_study.cpp output/expose_emit.cpp)
+                    analysis/expose_sweep.cpp analysis/expose_study.cpp output/expose_emit.cpp
+                    analysis/expose_view.cpp)
 target_include_directories(eomc_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(eomc_python PRIVATE eomc_analysis)
+target_link_libraries(eomc_python PRIVATE eomc_analysis eomc_view)
 target_compile_definitions(eomc_python PRIVATE EOMC_VERSION="${PROJECT_VERSION}")
 set(eomc_package_dir ${CMAKE_BINARY_DIR}/python/eomc)
 set_target_properties(eomc_python PROPERTIES

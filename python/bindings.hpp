@@ -65,5 +65,6 @@ void expose_psd(py::module_& m);          // analysis/psd.hpp: eomc.psd
 void expose_sweep(py::module_& m);        // analysis/sweep.hpp: eomc.sweep
 void expose_study(py::module_& m);        // analysis/study.hpp: eomc.study
 void expose_emit(py::module_& m);         // output/emit_cpp.hpp, emit_python.hpp: eomc.emit
+void expose_view(py::module_& m);         // view/view_html.hpp: eomc.view
 
 }  // namespace eomc::python

@@ -23,4 +23,5 @@ PYBIND11_MODULE(_eomc, m) {
   ep::expose_sweep(m);
   ep::expose_study(m);
   ep::expose_emit(m);
+  ep::expose_view(m);
 }

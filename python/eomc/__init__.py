@@ -15,7 +15,7 @@ from ._eomc import Error, FileNotFoundError, ModelError, SimulationError, UsageE
 from ._results import (Emitted, Equations, FrequencyResponse, Modes, Result, RoadSpectra, Run, Statics, StaticsRow, Study,
                        Sweep)
 
-__all__ = ["derive", "check", "modes", "simulate", "statics", "frf", "psd", "sweep", "study", "emit",
+__all__ = ["derive", "check", "modes", "simulate", "statics", "frf", "psd", "sweep", "study", "emit", "view",
            "Error", "ModelError", "SimulationError", "UsageError", "FileNotFoundError",
            "Result", "Equations", "Modes", "Run", "Statics", "StaticsRow", "FrequencyResponse", "RoadSpectra", "Sweep", "Study",
            "Emitted", "__version__", "ginac_version"]
@@ -134,3 +134,10 @@ def emit(path, output_dir=None, python: bool = False, skip_check: bool = False) 
     module source <model>_python.cpp), as `eomc emit`: Emitted with files {name: text}. With
     output_dir the files are also written there, only those whose content changed (`changed`)."""
     return Emitted(_eomc.emit(path, output_dir, python, skip_check))
+
+
+def view(path, scenario=None, modes: bool = False, set: Optional[Mapping] = None, skip_check: bool = False) -> str:
+    """The model's interactive 3D view as one self-contained HTML page (a string), as `eomc view`:
+    its modes, or with a scenario its runs (modes=True adds the modes). In a notebook:
+    IPython.display.HTML(eomc.view(...))."""
+    return _eomc.view(path, scenario, modes, _set(set), skip_check)

@@ -201,3 +201,7 @@ def study(path: PathLike, scenario: PathLike, statistics: Names, draws: Optional
 
 def emit(path: PathLike, output_dir: Optional[PathLike] = None, python: bool = False, skip_check: bool = False) -> Emitted:
     """The model's emitted solver files {name: text}, written into output_dir when given."""
+def view(path: PathLike, scenario: Optional[PathLike] = None, modes: bool = False, set: Optional[Mapping[str, Number]] = None,
+         skip_check: bool = False) -> str:
+    """The model's interactive 3D view as one self-contained HTML page."""
+    ...

@@ -64,5 +64,14 @@ endif()
 
 include(CTest)
 if(BUILD_TESTING)
-  add_subdirectory(tests)
+  # The main jobs (scripts/setup.sh build) have no test libraries; the test command installs them
+  # and configures again, adding the tests to the same build.
+  find_package(GTest QUIET)
+  find_package(nlohmann_json 3 QUIET)
+  find_package(benchmark QUIET)
+  if(GTest_FOUND AND nlohmann_json_FOUND AND benchmark_FOUND)
+    add_subdirectory(tests)
+  else()
+    message(STATUS "eomc: no tests (GoogleTest, nlohmann-json or Google Benchmark missing: scripts/setup.sh test)")
+  endif()
 endif()

@@ -41,7 +41,7 @@ eomc_stage(check
 
 # What leaves the generator: printed equations and bonds, emitted C++, output files.
 eomc_stage(output
-  SOURCES output_files.cpp print_equations.cpp print_bonds.cpp emit_cpp.cpp emit_force_laws.cpp emit_python.cpp program_compiler.cpp
+  SOURCES output_files.cpp print_equations.cpp print_bonds.cpp emit_cpp.cpp emitted_names.cpp emit_force_laws.cpp emit_python.cpp program_compiler.cpp
           model_program.cpp canonical_order.cpp
   BELOW check)
 
@@ -55,8 +55,13 @@ eomc_stage(analysis
   BELOW output
   PUBLIC_LIBS ${CMAKE_DL_LIBS})
 if(MPI_CXX_FOUND)
-  target_link_libraries(eomc_analysis PUBLIC MPI::MPI_CXX)
-  target_compile_definitions(eomc_analysis PRIVATE EOMC_WITH_MPI=1)
+  # Only ranks.cpp sees MPI (its headers, flags and EOMC_WITH_MPI): MPI found on a later configure
+  # (the test command installs it after the main job) recompiles that file, not every analysis.
+  target_link_libraries(eomc_analysis PUBLIC $<LINK_ONLY:MPI::MPI_CXX>)
+  set_source_files_properties(analysis/ranks.cpp PROPERTIES
+    COMPILE_DEFINITIONS EOMC_WITH_MPI=1
+    INCLUDE_DIRECTORIES "$<TARGET_PROPERTY:MPI::MPI_CXX,INTERFACE_INCLUDE_DIRECTORIES>"
+    COMPILE_OPTIONS "$<TARGET_PROPERTY:MPI::MPI_CXX,INTERFACE_COMPILE_OPTIONS>")
 endif()
 # Where compile-on-the-fly finds the runtime's and Eigen's headers.
 get_target_property(eomc_eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)

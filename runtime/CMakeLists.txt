@@ -12,6 +12,8 @@ add_library(eomc_runtime STATIC
   eomc/cvode_integration.cpp
   eomc/jacobian_check.cpp
   eomc/expression_program.cpp
+  eomc/emitted_linear_model.cpp
+  eomc/input_signals.cpp
   eomc/svg_plot.cpp
   eomc/modal_analysis.cpp
   eomc/model_program.cpp

@@ -4,8 +4,8 @@
 # full): out/shuttle/sweep.csv and out/shuttle/sweep.svg.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/setup.sh
-cmake -S . -B build >/dev/null
+scripts/setup.sh build
+scripts/configure.sh
 cmake --build build -j"$(nproc)" --target eomc
 FULL=(--set level1=0.983 --set level3=0.983 --set level5=0.983 --set level7=0.983)
 build/generator/eomc check models/shuttle.toml

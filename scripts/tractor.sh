@@ -3,8 +3,8 @@
 # then the thesis's bump run (soft and stiff axles) with CSV output and the plot of x10 and x12.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/setup.sh
-cmake -S . -B build >/dev/null
+scripts/setup.sh build
+scripts/configure.sh
 cmake --build build -j"$(nproc)" --target eomc
 build/generator/eomc check models/tractor.toml
 mkdir -p out/tractor

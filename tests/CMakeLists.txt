@@ -17,6 +17,7 @@ add_executable(eomc_tests
   check/test_route_check.cpp
   output/test_printers.cpp
   output/test_emit.cpp
+  output/test_emitted_names.cpp
   output/test_output_safety.cpp
   output/test_generated_models.cpp
   output/test_canonical_order.cpp
@@ -38,6 +39,7 @@ add_executable(eomc_tests
   runtime/test_run_validation.cpp
   runtime/test_road_synthesis.cpp
   runtime/test_state_space.cpp
+  runtime/test_input_signals.cpp
   runtime/test_cvode_integration.cpp
   models/test_tractor.cpp
   models/test_shuttle.cpp

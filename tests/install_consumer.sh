@@ -41,8 +41,8 @@ n=$(cmake --build "$tmp/consumer" -j2 | grep -c "eomc: emitting") || true
 [ "$n" = 2 ] || { echo "FAIL: a newer eomc regenerated $n solvers, not 2" >&2; exit 1; }
 n=$(cmake --build "$tmp/consumer" -j2 | grep -c "eomc: emitting") || true
 [ "$n" = 0 ] || { echo "FAIL: a build with nothing changed regenerated $n solvers" >&2; exit 1; }
-grep -q "^quarter car (zs, zu), 5 cm road step, exact LTI at 1 ms: peak zs = 0\.0[5-9]" <<<"$got" ||
-  { echo "FAIL: no quarter car line with an overshooting peak (above the 5 cm step)" >&2; exit 1; }
+grep -q "^quarter car (zs, zu), 5 cm road ramp, exact LTI at 1 ms: peak zs = 0\.0[5-9]" <<<"$got" ||
+  { echo "FAIL: no quarter car line with an overshooting peak (above the 5 cm ramp)" >&2; exit 1; }
 
 # A model that fails to derive: the build fails with the located error, twice.
 mkdir -p "$tmp/bad"

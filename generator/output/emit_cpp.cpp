@@ -19,8 +19,9 @@
 #include "derive/solve.hpp"
 #include "model/model_error.hpp"
 #include "model/source_file.hpp"
-#include "output/program_compiler.hpp"
+#include "output/emitted_names.hpp"
 #include "output/output_files.hpp"
+#include "output/program_compiler.hpp"
 
 namespace eomc {
 
@@ -108,11 +109,17 @@ struct EmitPlan {
   std::string ns, banner;
   std::vector<std::vector<bool>> g_pattern, z_pattern;
   SolvedInteractions z0;
+  // The names the solver reports and their C++ identifiers (emitted_names.hpp): Params' fields,
+  // the state::, input:: and output:: constants.
+  std::vector<std::string> fields, state_names, state_ids, input_names, input_ids, output_names, output_ids;
+  std::vector<size_t> zero_outputs;  // outputs that are identically zero (no term)
 };
 
 // Only validated identifiers reach the code; parameter values are plain numbers.
 void validate_emitted_names(const Model& m) {
   require_identifier(m.name, "model name", {m.file, 0, 0});
+  if (is_reserved_in_emitted_code(m.name))
+    throw ModelError({m.file, 0, 0}, fmt::format("model name '{}' is a C++ keyword or a standard macro; eomc refuses to emit it", m.name));
   for (const auto& p : m.parameters) require_identifier(p.name, "parameter name", p.loc);
   for (const auto& p : m.derived) require_identifier(p.name, "derived parameter name", p.loc);
   for (const auto& c : m.coordinates) require_identifier(c.name, "coordinate name", c.loc);
@@ -153,6 +160,35 @@ EmitPlan plan_emission(const EmittedSystem& d, const std::string& banner_path, c
   }
   plan.z_pattern = pattern(plan.z0.Z, z1.Z);
   plan.n_out = plan.z0.n_interactions;
+  for (size_t i = 0; i < plan.n_out; ++i)
+    if (std::none_of(plan.z_pattern[i].begin(), plan.z_pattern[i].end(), [](bool b) { return b; })) plan.zero_outputs.push_back(i);
+
+  // Names as the model gives them, and their identifiers in the emitted code.
+  const SourceLoc model_loc{m.file, 0, 0};
+  std::vector<std::string> params;
+  std::vector<SourceLoc> param_locs;
+  for (const auto& p : m.parameters) params.push_back(p.name), param_locs.push_back(p.loc);
+  plan.fields = emitted_identifiers(params, "parameters", param_locs, {"Params"});
+  std::map<std::string, SourceLoc> where;
+  for (const auto& c : m.coordinates) where.emplace(c.name, c.loc);
+  for (const auto& i : m.inputs) where.emplace(i.name, i.loc);
+  auto located = [&](const std::vector<std::string>& names) {
+    std::vector<SourceLoc> locs;
+    for (const auto& n : names) {
+      auto it = where.find(n.size() > 4 && n.ends_with("_dot") && !where.count(n) ? n.substr(0, n.size() - 4) : n);
+      locs.push_back(it != where.end() ? it->second : model_loc);
+    }
+    return locs;
+  };
+  plan.state_names = d.solved.coordinates;
+  for (const auto& q : d.solved.coordinates) plan.state_names.push_back(q + "_dot");
+  for (const auto& y : s.road_names()) plan.input_names.push_back(y);
+  for (const auto& y : s.road_names()) plan.input_names.push_back(y + "_dot");
+  for (const auto& f : d.lagrange.load_inputs) plan.input_names.push_back(f);
+  plan.output_names.assign(plan.z0.unknowns.begin(), plan.z0.unknowns.begin() + static_cast<long>(plan.n_out));
+  plan.state_ids = emitted_identifiers(plan.state_names, "states", located(plan.state_names));
+  plan.input_ids = emitted_identifiers(plan.input_names, "inputs", located(plan.input_names));
+  plan.output_ids = emitted_identifiers(plan.output_names, "outputs", {model_loc});
   return plan;
 }
 
@@ -223,19 +259,38 @@ std::string emit_g_positions(const RhsLayout& l) {
   return out + "\n};\n\n";
 }
 
-// The header: Params with the model's defaults, the System class and the names it reports.
+// The named indices of one scope (state::, input::, output::), one constant per line.
+std::string emit_indices(const char* scope, const std::vector<std::string>& ids, const std::vector<size_t>& zero = {}) {
+  std::string out = fmt::format("namespace {} {{\n", scope);
+  for (size_t i = 0; i < ids.size(); ++i)
+    out += fmt::format("inline constexpr int {} = {};{}\n", ids[i], i,
+                       std::binary_search(zero.begin(), zero.end(), i) ? "  // identically zero" : "");
+  return out + fmt::format("}}  // namespace {}\n\n", scope);
+}
+
+// The header: the named indices, Params with the model's defaults, the System class and the
+// names it reports. It includes no Eigen: the runtime's EmittedLinearModel holds the matrices.
 std::string emit_header(const EmitPlan& plan, const EmittedSystem& d) {
   const Model& m = *d.model;
-  const SymbolTable& s = *d.symbols;
   std::string h = plan.banner;
-  h += fmt::format("// Solver of model '{}': x = [q; q'] ({} states), u = [y; y'; F] ({} inputs), {} outputs.\n", plan.ns, plan.n2, plan.nu, plan.n_out);
-  h += "#pragma once\n\n#include <array>\n#include <string_view>\n\n#include <Eigen/Dense>\n\n#include \"eomc/generated_model.hpp\"\n\n";
+  h += fmt::format("// Solver of model '{}': x = [q; q'] ({} states), u = [y; y'; F] ({} inputs), {} outputs", plan.ns, plan.n2, plan.nu, plan.n_out);
+  h += plan.zero_outputs.empty() ? ".\n" : fmt::format(" ({} identically zero).\n", plan.zero_outputs.size());
+  h += "#pragma once\n\n#include <array>\n#include <string_view>\n\n#include \"eomc/emitted_linear_model.hpp\"\n\n";
   h += fmt::format("namespace eomc::generated::{} {{\n\n", plan.ns);
-  h += "// Every plain parameter with the model's default; derived ones follow from these in the setup.\nstruct Params {\n";
-  for (const auto& p : m.parameters)
-    h += fmt::format("  double P_{} = {};  // {}\n", p.name, p.exact_value, emitted_string_literal(p.unit.empty() ? p.description : p.unit + ": " + p.description));
+  h += "// Indices into x, u and the outputs by name: state::x1, input::y11, output::K11. A name that is a\n"
+       "// C++ keyword or a standard macro has a trailing '_', other characters than letters, digits and\n"
+       "// '_' (an output's dots) are '_' (docs/cpp-api.md, \"Names\").\n";
+  h += emit_indices("state", plan.state_ids);
+  h += emit_indices("input", plan.input_ids);
+  h += emit_indices("output", plan.output_ids, plan.zero_outputs);
+  h += "// Every plain parameter, named as in the model, with the model's default; derived ones follow\n"
+       "// from these in the setup.\nstruct Params {\n";
+  for (size_t i = 0; i < m.parameters.size(); ++i) {
+    const auto& p = m.parameters[i];
+    h += fmt::format("  double {} = {};  // {}\n", plan.fields[i], p.exact_value, emitted_string_literal(p.unit.empty() ? p.description : p.unit + ": " + p.description));
+  }
   h += "};\n\n";
-  h += "class System final : public eomc::rt::GeneratedModel {\n public:\n";
+  h += "class System final : public eomc::rt::EmittedLinearModel {\n public:\n";
   h += fmt::format("  static constexpr int kCoordinates = {}, kStates = {}, kRoadInputs = {}, kLoads = {}, kInputs = {}, kOutputs = {};\n",
                    plan.n, plan.n2, plan.ny, plan.nf, plan.nu, plan.n_out);
   auto name_array = [&](const char* id, const std::vector<std::string>& v) {
@@ -243,13 +298,13 @@ std::string emit_header(const EmitPlan& plan, const EmittedSystem& d) {
     for (size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + emitted_string_literal(v[i]);
     return out + "};\n";
   };
-  std::vector<std::string> input_names;
-  for (const auto& y : s.road_names()) input_names.push_back(y);
-  for (const auto& y : s.road_names()) input_names.push_back(y + "_dot");
-  for (const auto& f : d.lagrange.load_inputs) input_names.push_back(f);
   h += name_array("kCoordinateNames", d.solved.coordinates);
-  h += name_array("kInputNames", input_names);
-  h += name_array("kOutputNames", std::vector<std::string>(plan.z0.unknowns.begin(), plan.z0.unknowns.begin() + static_cast<long>(plan.n_out)));
+  h += name_array("kInputNames", plan.input_names);
+  h += name_array("kOutputNames", plan.output_names);
+  h += "  // Outputs that are identically zero at every parameter value (reactions no force excites, such\n"
+       "  // as the implicit guide of a direction the model never moves in): kept, so that the indices\n"
+       "  // are the derivation's, and listed here.\n";
+  h += fmt::format("  static constexpr std::array<int, {}> kZeroOutputs = {{{}}};\n", plan.zero_outputs.size(), fmt::join(plan.zero_outputs, ", "));
   h += "\n  explicit System(const Params& p = Params{});\n";
   h += "  // Recomputes the constant matrices after a change of params().\n  void update();\n";
   h += "  Params& params() { return params_; }\n  const Params& params() const { return params_; }\n\n";
@@ -261,13 +316,12 @@ std::string emit_header(const EmitPlan& plan, const EmittedSystem& d) {
   h += "  const char* output_name(int i) const override { return kOutputNames[static_cast<size_t>(i)]; }\n";
   h += "  int rhs(double t, const double* x, const double* u, double* dx) const override;\n";
   h += "  void outputs(const double* x, const double* u, double* out) const override;\n";
-  h += "  const Eigen::MatrixXd& A() const override { return A_; }\n  const Eigen::MatrixXd& B() const override { return B_; }\n";
   h += "  bool set_parameter(std::string_view name, double value) override;\n\n private:\n  Params params_;\n";
   size_t n_g = rhs_layout(plan).slots.size(), n_z = 0;
   for (size_t i = 0; i < plan.n_out; ++i) n_z += static_cast<size_t>(std::count(plan.z_pattern[i].begin(), plan.z_pattern[i].end(), true));
   h += fmt::format("  std::array<double, {}> g_{{}};  // structural nonzeros of G (q'' = G [x; u]) in rhs()'s lane order\n", std::max<size_t>(n_g, 1));
   h += fmt::format("  std::array<double, {}> z_{{}};  // structural nonzeros of the output matrix\n", std::max<size_t>(n_z, 1));
-  h += "  Eigen::MatrixXd A_, B_;\n};\n\n}  // namespace eomc::generated::" + plan.ns + "\n\n";
+  h += "};\n\n}  // namespace eomc::generated::" + plan.ns + "\n\n";
   h += fmt::format("// For loading a compiled model at run time (dlopen).\nextern \"C\" eomc::rt::GeneratedModel* eomc_create_{}();\n", plan.ns);
   return h;
 }
@@ -285,6 +339,19 @@ struct SetupTables {
   std::vector<Entry> entries;  // matrix 0: derived parameter `row`; 1..8: M, C, K, By, Byd, BF, E, H
   int max_depth = 1;
 };
+
+// The setup's matrices: M, C, K, B_y, B_ydot, B_F, and E, H of the interaction system when the
+// Newton-Euler route formed it.
+std::vector<const GiNaC::matrix*> setup_matrices(const EmittedSystem& d, GiNaC::matrix& E, GiNaC::matrix& H) {
+  const LinearSystem& L = d.lagrange;
+  std::vector<const GiNaC::matrix*> mats = {&L.M, &L.C, &L.K, &L.B_road, &L.B_road_rate, &L.B_load};
+  if (d.newton.full_system) {
+    E = d.newton.interactions.E.dense();
+    H = d.newton.interactions.H.dense();
+    mats.insert(mats.end(), {&E, &H});
+  }
+  return mats;
+}
 
 SetupTables setup_tables(const EmittedSystem& d) {
   const Model& m = *d.model;
@@ -305,10 +372,8 @@ SetupTables setup_tables(const EmittedSystem& d) {
     add(0, static_cast<int>(i), 0, s.derived_definitions().at(s.named(dp.name)), fmt::format("derived parameter '{}'", dp.name));
     vars.variables[s.named(dp.name)] = static_cast<int>(vars.variables.size());
   }
-  const LinearSystem& L = d.lagrange;
-  std::vector<const GiNaC::matrix*> mats = {&L.M, &L.C, &L.K, &L.B_road, &L.B_road_rate, &L.B_load};
-  const GiNaC::matrix E = d.newton.interactions.E.dense(), H = d.newton.interactions.H.dense();
-  if (d.newton.full_system) mats.insert(mats.end(), {&E, &H});
+  GiNaC::matrix E, H;
+  const std::vector<const GiNaC::matrix*> mats = setup_matrices(d, E, H);
   for (size_t k = 0; k < mats.size(); ++k)
     for (unsigned i = 0; i < mats[k]->rows(); ++i)
       for (unsigned j = 0; j < mats[k]->cols(); ++j)
@@ -318,9 +383,11 @@ SetupTables setup_tables(const EmittedSystem& d) {
 }
 
 
-// The tables as constant data of the emitted source, and the positions of G's and the output
-// matrix's structural nonzeros.
-std::string emit_tables(const EmitPlan& plan, const SetupTables& tables) {
+// The tables as constant data of the emitted source (the programs, the shapes, the positions of
+// G's and the output matrix's structural nonzeros) gathered in kTables for the runtime's
+// EmittedLinearModel::set_up, and set_parameter()'s table of Params fields.
+std::string emit_tables(const EmitPlan& plan, const SetupTables& tables, const EmittedSystem& d) {
+  const Model& m = *d.model;
   std::string c = "namespace {\n\nusing eomc::rt::Op;\n\n";
   c += "// The setup's postfix programs (derived parameters, then the nonzero matrix entries) of\n"
        "// v = [plain parameters; derived parameters], run by update().\n";
@@ -335,8 +402,8 @@ std::string emit_tables(const EmitPlan& plan, const SetupTables& tables) {
   }
   if (tables.code.empty()) c += "  {Op::constant, 0, 0},\n";
   c += "};\n\n// Programs: (matrix, row, column, first, end): matrix 0 is derived parameter `row`; 1..8 are\n"
-       "// M, C, K, By, Byd, BF, E, H.\nstruct SetupEntry {\n  int matrix, row, col, first, end;\n};\n";
-  c += fmt::format("constexpr SetupEntry kEntries[{}] = {{\n", std::max<size_t>(tables.entries.size(), 1));
+       "// M, C, K, By, Byd, BF, E, H.\n";
+  c += fmt::format("constexpr eomc::rt::SetupEntry kEntries[{}] = {{\n", std::max<size_t>(tables.entries.size(), 1));
   for (size_t i = 0; i < tables.entries.size(); i += 4) {
     c += " ";
     for (size_t j = i; j < std::min(i + 4, tables.entries.size()); ++j) {
@@ -346,57 +413,59 @@ std::string emit_tables(const EmitPlan& plan, const SetupTables& tables) {
     c += "\n";
   }
   if (tables.entries.empty()) c += "  {-1, 0, 0, 0, 0},\n";
-  c += fmt::format("}};\nconstexpr int kMaxDepth = {};\n\n", tables.max_depth);
-  auto positions = [&](const char* id, const std::vector<std::vector<bool>>& pattern, size_t rows, const char* what) {
+  c += "};\n\n";
+  GiNaC::matrix E, H;
+  const std::vector<const GiNaC::matrix*> mats = setup_matrices(d, E, H);
+  std::vector<std::string> shapes;
+  for (const auto* a : mats) shapes.push_back(fmt::format("{{{}, {}}}", a->rows(), a->cols()));
+  c += fmt::format("constexpr int kShapes[{}][2] = {{{}}};\n", mats.size(), fmt::join(shapes, ", "));
+  auto list = [](const char* id, const std::vector<size_t>& v) {
+    return fmt::format("constexpr int {}[{}] = {{{}}};\n", id, std::max<size_t>(v.size(), 1), v.empty() ? "-1" : fmt::format("{}", fmt::join(v, ", ")));
+  };
+  c += "// The coordinates kept in the state, and the massless ones condensed statically.\n";
+  c += list("kDynamic", plan.dynamic) + list("kCondensed", plan.condensed) + "\n";
+  auto positions = [&](const char* id, const std::vector<std::vector<bool>>& pattern, size_t rows, const char* what, size_t& count) {
     std::vector<std::string> cells;
     for (size_t i = 0; i < rows; ++i)
       for (size_t j = 0; j < plan.n2 + plan.nu; ++j)
         if (pattern[i][j]) cells.push_back(fmt::format("{{{}, {}}}", i, j));
+    count = cells.size();
     std::string out = fmt::format("// (row, column) of {}, in the order of the unrolled code.\nconstexpr int {}[{}][2] = {{", what, id, std::max<size_t>(cells.size(), 1));
     for (size_t i = 0; i < cells.size(); ++i) out += (i % 12 == 0 ? "\n  " : " ") + cells[i] + ",";
     if (cells.empty()) out += "\n  {-1, -1},";
     return out + "\n};\n\n";
   };
-  c += emit_g_positions(rhs_layout(plan));
-  c += positions("kZ", plan.z_pattern, plan.n_out, "the output matrix's structural nonzeros (z_)");
-  return c + "}  // namespace\n\n";
+  const RhsLayout layout = rhs_layout(plan);
+  c += emit_g_positions(layout);
+  size_t n_z = 0;
+  c += positions("kZ", plan.z_pattern, plan.n_out, "the output matrix's structural nonzeros (z_)", n_z);
+  c += fmt::format(
+      "constexpr eomc::rt::SetupTables kTables = {{kCode, kEntries, {}, {}, {}, {}, {}, kShapes, kDynamic, {}, kCondensed, {}, kG, {}, kZ, {}}};\n\n",
+      tables.entries.size(), tables.max_depth, m.parameters.size(), m.derived.size(), mats.size(), plan.dynamic.size(),
+      plan.condensed.size(), layout.slots.size(), n_z);
+  c += "// set_parameter(): every plain parameter by its name in the model.\n"
+       "struct Field {\n  std::string_view name;\n  double Params::*field;\n};\n";
+  c += fmt::format("constexpr Field kFields[{}] = {{", std::max<size_t>(m.parameters.size(), 1));
+  for (size_t i = 0; i < m.parameters.size(); ++i)
+    c += fmt::format("{}{{{}, &Params::{}}},", i % 4 == 0 ? "\n  " : " ", emitted_string_literal(m.parameters[i].name), plan.fields[i]);
+  if (m.parameters.empty()) c += "\n  {\"\", nullptr},";
+  return c + "\n};\n\n}  // namespace\n\n";
 }
 
-// update(): the parameters into v, the setup programs into the matrices, condensation, G and
-// the interaction-force matrix, kept as the structural nonzeros that rhs() and outputs() use.
+// update(): the parameters into v and the runtime's set-up from the tables (derived parameters,
+// the matrices, condensation, G and the interaction-force matrix, kept as the structural nonzeros
+// that rhs() and outputs() use).
 std::string emit_update(const EmitPlan& plan, const EmittedSystem& d) {
   const Model& m = *d.model;
-  const LinearSystem& L = d.lagrange;
-  const size_t nv = m.parameters.size() + m.derived.size();
   std::string c = "void System::update() {\n  const Params& p = params_;\n";
-  c += fmt::format("  double v[{}] = {{", std::max<size_t>(nv, 1));
-  for (size_t i = 0; i < m.parameters.size(); ++i) c += fmt::format("{}p.P_{}", i ? ", " : "", m.parameters[i].name);
+  c += fmt::format("  const double v[{}] = {{", std::max<size_t>(m.parameters.size(), 1));
+  for (size_t i = 0; i < m.parameters.size(); ++i) c += fmt::format("{}p.{}", i ? ", " : "", plan.fields[i]);
+  if (m.parameters.empty()) c += "0.0";
   c += "};\n";
-  c += "  auto run = [&v](const SetupEntry& e) { return eomc::rt::evaluate_instructions(kCode + e.first, kCode + e.end, 0.0, v, kMaxDepth); };\n";
-  c += fmt::format("  for (const SetupEntry& e : kEntries)\n    if (e.matrix == 0) v[{} + e.row] = run(e);  // derived parameters, in order\n",
-                   m.parameters.size());
-  const InteractionSystem& is = d.newton.interactions;
-  std::vector<const GiNaC::matrix*> mats = {&L.M, &L.C, &L.K, &L.B_road, &L.B_road_rate, &L.B_load};
-  const GiNaC::matrix E = is.E.dense(), H = is.H.dense();
-  if (d.newton.full_system) mats.insert(mats.end(), {&E, &H});
   c += "  // M, C, K, B_y, B_ydot, B_F (M q'' + C q' + K q = B_y y + B_ydot y' + B_F F; both routes agree:\n"
-       "  // eomc check), then E and H of the interaction system.\n";
-  c += fmt::format("  Eigen::MatrixXd mats[{}] = {{", mats.size());
-  for (size_t k = 0; k < mats.size(); ++k)
-    c += fmt::format("{}Eigen::MatrixXd::Zero({}, {})", k ? ", " : "", mats[k]->rows(), mats[k]->cols());
-  c += "};\n";
-  c += "  for (const SetupEntry& e : kEntries)\n    if (e.matrix > 0) mats[e.matrix - 1](e.row, e.col) = run(e);\n";
-  c += "  // The state space (static condensation, G = M^-1 [...] by LDL^T) by the runtime: no\n"
-       "  // decomposition is compiled here.\n";
-  c += fmt::format("  const eomc::rt::StateSpace s = eomc::rt::state_space(mats[0], mats[1], mats[2], mats[3], mats[4], mats[5], {{{}}}, {{{}}});\n",
-                   fmt::join(plan.dynamic, ", "), fmt::join(plan.condensed, ", "));
-  c += "  A_ = s.A;\n  B_ = s.B;\n";
-  c += "  for (size_t k = 0; k < g_.size(); ++k)\n    if (kG[k][0] >= 0) g_[k] = s.G(kG[k][0], kG[k][1]);  // padding stays zero\n";
-  if (d.newton.full_system) {
-    c += "  // Interaction forces: E z = H w (thesis eqs 97-98), solved once.\n";
-    c += "  const Eigen::MatrixXd Z = eomc::rt::solve_interaction_system(mats[6], mats[7]);\n";
-    c += "  for (size_t k = 0; k < z_.size() && kZ[k][0] >= 0; ++k) z_[k] = Z(kZ[k][0], kZ[k][1]);\n";
-  }
+       "  // eomc check), E and H of the interaction system, the state space: all by the runtime, so\n"
+       "  // that this source holds no decomposition and needs no Eigen.\n";
+  c += "  set_up(kTables, v, g_.data(), z_.data());\n";
   return c + "}\n\n";
 }
 
@@ -474,14 +543,16 @@ std::string emit_outputs(const EmitPlan& plan) {
   return c;
 }
 
-// set_parameter(): every plain parameter by name, then update().
-std::string emit_set_parameter(const Model& m) {
-  std::string c;
-  c += "bool System::set_parameter(std::string_view name, double value) {\n";
-  for (const auto& p : m.parameters)
-    c += fmt::format("  if (name == {}) {{\n    params_.P_{} = value;\n    update();\n    return true;\n  }}\n", emitted_string_literal(p.name), p.name);
-  c += "  return false;\n}\n\n";
-  return c;
+// set_parameter(): a plain parameter by its name in the model (kFields), then update().
+std::string emit_set_parameter() {
+  return "bool System::set_parameter(std::string_view name, double value) {\n"
+         "  for (const Field& f : kFields)\n"
+         "    if (f.field && name == f.name) {\n"
+         "      params_.*f.field = value;\n"
+         "      update();\n"
+         "      return true;\n"
+         "    }\n"
+         "  return false;\n}\n\n";
 }
 
 }  // namespace
@@ -499,14 +570,13 @@ std::vector<EmittedFile> emit_model(const EmittedSystem& d, const std::string& b
   const SetupTables tables = setup_tables(d);
   std::string h = emit_header(plan, d);
   std::string c = plan.banner;
-  c += fmt::format("#include \"{}.hpp\"\n\n#include <cmath>\n\n#include \"eomc/expression_program.hpp\"\n#include \"eomc/state_space.hpp\"\n\nnamespace eomc::generated::{} {{\n\n", plan.ns,
-                   plan.ns);
+  c += fmt::format("#include \"{}.hpp\"\n\nnamespace eomc::generated::{} {{\n\n", plan.ns, plan.ns);
+  c += emit_tables(plan, tables, d);
   c += "System::System(const Params& p) : params_(p) { update(); }\n\n";
-  c += emit_tables(plan, tables);
   c += emit_update(plan, d);
   c += emit_rhs(plan);
   c += emit_outputs(plan);
-  c += emit_set_parameter(m);
+  c += emit_set_parameter();
   c += "}  // namespace eomc::generated::" + plan.ns + "\n\n";
   c += fmt::format("eomc::rt::GeneratedModel* eomc_create_{}() {{ return new eomc::generated::{}::System(); }}\n", plan.ns, plan.ns);
   return {{plan.ns + ".hpp", h}, {plan.ns + ".cpp", c}};

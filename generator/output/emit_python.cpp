@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "output/emit_cpp.hpp"
+#include "output/emitted_names.hpp"
 
 namespace eomc {
 
@@ -15,7 +16,8 @@ EmittedFile emit_python_module(const Derivation& d, const std::string& banner_pa
   c += fmt::format("#include <array>\n\n#include \"eomc/python_model.hpp\"\n#include \"{}.hpp\"\n\nnamespace {{\n\n", ns);
   c += fmt::format("using Params = eomc::generated::{}::Params;\n", ns);
   c += fmt::format("constexpr std::array<eomc::rt::python::ParameterField<Params>, {}> kParameters{{{{\n", m.parameters.size());
-  for (const auto& p : m.parameters) c += fmt::format("    {{\"{0}\", &Params::P_{0}}},\n", p.name);
+  // Params' fields as the C++ emitter names them (emitted_names.hpp: a keyword gets a trailing '_').
+  for (const auto& p : m.parameters) c += fmt::format("    {{\"{}\", &Params::{}}},\n", p.name, emitted_identifier(p.name, {"Params"}));
   c += "}};\n\n}  // namespace\n\n";
   c += fmt::format("PYBIND11_MODULE({0}, m) {{\n  m.doc() = \"eomc's emitted solver of model '{0}'\";\n", ns);
   c += fmt::format("  eomc::rt::python::bind_system<eomc::generated::{}::System>(m, kParameters);\n}}\n", ns);

@@ -6,16 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "eomc/instruction.hpp"
+
 namespace eomc::rt {
-
-// Operations of an ExpressionProgram (postfix). `arity` pops that many values for add/mul.
-enum class Op { constant, time, variable, add, mul, pow, sin, cos, tan, exp, log, sqrt, sinh, cosh, tanh, abs, bessel_i0, bessel_i1 };
-
-struct Instruction {
-  Op op;
-  double value = 0;  // constant
-  int arity = 0;     // add, mul; the index of a variable
-};
 
 // Runs the postfix code [begin, end) with a stack of `max_depth` values: time t, variables[i]
 // for each Op::variable i. Emitted solvers evaluate their constant matrices from such tables.

@@ -3,7 +3,7 @@
 
 #include <string_view>
 
-#include <Eigen/Dense>
+#include "eomc/matrix_fwd.hpp"  // A() and B(): include <Eigen/Core> to use them
 
 namespace eomc::rt {
 

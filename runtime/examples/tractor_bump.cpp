@@ -3,20 +3,25 @@
 #include <cmath>
 #include <cstdio>
 
+#include "eomc/input_signals.hpp"
 #include "eomc/simulation.hpp"
 #include "tractor/tractor.hpp"
 
 namespace {
 
-using Tractor = eomc::generated::tractor::System;
+namespace tractor = eomc::generated::tractor;
+using Tractor = tractor::System;
 
-// The left rear wheels meet y33 = y73 = -0.416 sin(4.61 t) for 0 <= t <= 0.6815 s (eq 155).
-void bump(double t, Eigen::VectorXd& u) {
-  u.setZero();
-  if (t < 0 || t > 0.6815) return;
-  const int y33 = 8, y73 = 14, rates = Tractor::kRoadInputs;  // input order: y11 y12 y13 y21 ...
-  u[y33] = u[y73] = -0.416 * std::sin(4.61 * t);
-  u[rates + y33] = u[rates + y73] = -0.416 * 4.61 * std::cos(4.61 * t);
+// The left rear wheels meet y33 = y73 = -0.416 sin(4.61 t) for 0 <= t <= 0.6815 s (eq 155),
+// with their rates given (exact at the bump's ends, where a difference quotient would straddle
+// the kink).
+eomc::rt::InputSignals bump() {
+  auto on = [](double t) { return t >= 0 && t <= 0.6815; };
+  auto y = [on](double t) { return on(t) ? -0.416 * std::sin(4.61 * t) : 0.0; };
+  auto y_rate = [on](double t) { return on(t) ? -0.416 * 4.61 * std::cos(4.61 * t) : 0.0; };
+  auto u = eomc::rt::InputSignals::of<Tractor>();
+  u.road(tractor::input::y33, y, y_rate).road(tractor::input::y73, y, y_rate);
+  return u;
 }
 
 double peak_x10(Tractor& model, eomc::rt::Method method) {
@@ -27,7 +32,7 @@ double peak_x10(Tractor& model, eomc::rt::Method method) {
     dx.resize(x.size());
     return model.rhs(t, x.data(), u.data(), dx.data());
   };
-  p.inputs = bump;
+  p.inputs = bump();
   p.breakpoints = {0.0, 0.6815};
   p.x0 = Eigen::VectorXd::Zero(Tractor::kStates);
   p.t1 = 1.0;
@@ -41,7 +46,7 @@ double peak_x10(Tractor& model, eomc::rt::Method method) {
     return NAN;
   }
   double peak = 0;
-  for (const auto& s : r.samples) peak = std::fmax(peak, std::fabs(s.x[9]));  // x10
+  for (const auto& s : r.samples) peak = std::fmax(peak, std::fabs(s.x[tractor::state::x10]));
   return peak;
 }
 
@@ -51,8 +56,8 @@ int main() {
   Tractor soft;
   std::printf("soft axles, RKG at 1 ms: peak |x10| = %.6f ft\n", peak_x10(soft, eomc::rt::Method::rkg));
   Tractor stiff;
-  stiff.params().P_EI *= 10;  // parameters are settable at run time: no regeneration
-  stiff.params().P_JG *= 10;
+  stiff.params().EI *= 10;  // parameters are settable at run time, by the model's names: no regeneration
+  stiff.params().JG *= 10;
   stiff.update();
   std::printf("stiff axles, exact LTI at 1 ms: peak |x10| = %.6f ft\n", peak_x10(stiff, eomc::rt::Method::exponential));
   std::printf("stiff axles, RKG at 1 ms: ");

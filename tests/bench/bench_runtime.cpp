@@ -155,8 +155,8 @@ BENCHMARK(BM_RkgBump1000Steps)->Unit(benchmark::kMillisecond);
 void BM_StiffBump(benchmark::State& state) {
   // range(0): axle stiffness factor; range(1): 0 exact LTI at 1 ms, 1 RK4 at 0.9 x its limit.
   Tractor sys;
-  sys.params().P_EI *= static_cast<double>(state.range(0));
-  sys.params().P_JG *= static_cast<double>(state.range(0));
+  sys.params().EI *= static_cast<double>(state.range(0));
+  sys.params().JG *= static_cast<double>(state.range(0));
   sys.update();
   auto p = bump_problem(sys);
   eomc::rt::SimulationOptions o;
@@ -182,8 +182,8 @@ BENCHMARK(BM_StiffBump)->Args({10, 0})->Args({10, 1})->Args({100, 0})->Args({100
 // its stability limit; both runs in one benchmark.
 void BM_StiffRatio(benchmark::State& state) {
   Tractor sys;
-  sys.params().P_EI *= static_cast<double>(state.range(0));
-  sys.params().P_JG *= static_cast<double>(state.range(0));
+  sys.params().EI *= static_cast<double>(state.range(0));
+  sys.params().JG *= static_cast<double>(state.range(0));
   sys.update();
   auto p = bump_problem(sys);
   eomc::rt::SimulationOptions e, r;

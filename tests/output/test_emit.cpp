@@ -41,7 +41,7 @@ TEST(GeneratedCode, CommittedTractorPythonModuleIsFresh) {
   EXPECT_TRUE(read_file(source_path("generated/tractor/" + f.name)) == f.text)
       << "generated/tractor/" << f.name << " is stale: run build/generator/eomc emit models/tractor.toml -o generated/tractor --python";
   EXPECT_NE(f.text.find("PYBIND11_MODULE(tractor, m)"), std::string::npos);
-  EXPECT_NE(f.text.find("{\"EI\", &Params::P_EI}"), std::string::npos);
+  EXPECT_NE(f.text.find("{\"EI\", &Params::EI}"), std::string::npos);
 }
 
 TEST(GeneratedCode, EmissionIsDeterministicWithinOneProcess) {
@@ -194,7 +194,7 @@ TEST(Emitter, PythonFlagAddsTheModuleSource) {
   EXPECT_NE(py.find("PYBIND11_MODULE(quarter_car, m)"), std::string::npos);
   EXPECT_NE(py.find("#include \"quarter_car.hpp\""), std::string::npos);
   for (const char* p : {"ms", "mu", "ks", "kt", "cs"})
-    EXPECT_NE(py.find(fmt::format("{{\"{0}\", &Params::P_{0}}}", p)), std::string::npos) << p;
+    EXPECT_NE(py.find(fmt::format("{{\"{0}\", &Params::{0}}}", p)), std::string::npos) << p;
 }
 
 }  // namespace

@@ -92,8 +92,8 @@ TEST(ExponentialFastPath, StiffBumpAgreesWithOneAugmentedExponentialPerStepInLon
   // over the run (700 steps of double rounding; Eigen's dense Pade 13 in place of the Taylor
   // exponential gave 9.7e-12 in the same setup); the bound leaves a factor 30.
   Tractor sys;
-  sys.params().P_EI *= 100;
-  sys.params().P_JG *= 100;
+  sys.params().EI *= 100;
+  sys.params().JG *= 100;
   sys.update();
   eomc::rt::SimulationProblem p;
   p.A = sys.A();

@@ -49,6 +49,9 @@ include(GNUInstallDirs)
 include(cmake/python.cmake)  # EOMC_PYTHON: pybind11 and the interpreter that has NumPy
 
 include(cmake/eomc.cmake)
+# Every install rule without a COMPONENT is part of the package `eomc` (cmake/package.cmake); the
+# runtime library's debug copy is the component `dbg` (the package eomc-dbg).
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME eomc)
 add_subdirectory(runtime)
 add_subdirectory(generator)
 if(EOMC_PYTHON)

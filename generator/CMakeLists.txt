@@ -60,8 +60,8 @@ if(MPI_CXX_FOUND)
   target_link_libraries(eomc_analysis PUBLIC $<LINK_ONLY:MPI::MPI_CXX>)
   set_source_files_properties(analysis/ranks.cpp PROPERTIES
     COMPILE_DEFINITIONS EOMC_WITH_MPI=1
-    INCLUDE_DIRECTORIES "$<TARGET_PROPERTY:MPI::MPI_CXX,INTERFACE_INCLUDE_DIRECTORIES>"
-    COMPILE_OPTIONS "$<TARGET_PROPERTY:MPI::MPI_CXX,INTERFACE_COMPILE_OPTIONS>")
+    # As system headers, as an imported target's would be: -Werror does not judge OpenMPI's.
+    COMPILE_OPTIONS "-isystem$<JOIN:$<TARGET_PROPERTY:MPI::MPI_CXX,INTERFACE_INCLUDE_DIRECTORIES>,;-isystem>;$<TARGET_PROPERTY:MPI::MPI_CXX,INTERFACE_COMPILE_OPTIONS>")
 endif()
 # Where compile-on-the-fly finds the runtime's and Eigen's headers.
 get_target_property(eomc_eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)

@@ -34,6 +34,11 @@ target_link_libraries(eomc_runtime PUBLIC Eigen3::Eigen fmt::fmt Threads::Thread
   SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
 set_target_properties(eomc_runtime PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME runtime)
 install(TARGETS eomc_runtime EXPORT eomc-targets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# The library as built (with its debug information, about 150 MB at RelWithDebInfo) for the
+# package eomc-dbg: eomcConfig.cmake links it for a consumer's Debug builds when it is installed.
+# The package eomc ships the library without it (cmake/strip_archives.cmake). A plain
+# `cmake --install` installs the library as built and no second copy.
+install(FILES $<TARGET_FILE:eomc_runtime> DESTINATION lib/debug/${CMAKE_INSTALL_LIBDIR} COMPONENT dbg EXCLUDE_FROM_ALL)
 # Every header but the two internal to the runtime (its CVODE adapter and the nonlinear
 # integrators' bookkeeping, included only by nonlinear_simulation.cpp).
 install(DIRECTORY eomc/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/eomc FILES_MATCHING PATTERN "*.hpp"

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # CTest: builds the .deb with CPack from this build and checks its file list (the command, the
-# runtime library and headers, the CMake package) and its Depends (GiNaC, CLN, fmt runtime
-# libraries; Eigen, fmt and SUNDIALS -dev packages for consumers).
+# runtime library and headers, the CMake package), that its binaries and the runtime library carry
+# no debug information while eomc-dbgsym (the command's) and eomc-dbg (the library as built) do,
+# and that its Depends are exactly the packages of the libraries its binaries link (objdump -p)
+# and the -dev packages (Eigen, fmt, SUNDIALS) and compiler consumers build with.
 # Usage: deb_package.sh BUILD_DIR VERSION SOURCE_DIR [PYTHON_EXE]
 set -euo pipefail
 build=$1 version=$2 source=$3
@@ -10,6 +12,7 @@ trap 'rm -rf "$tmp"' EXIT
 cpack -G DEB --config "$build/CPackConfig.cmake" -B "$tmp" >/dev/null
 deb=$(ls "$tmp"/eomc_"$version"_*.deb)
 echo "built $(basename "$deb")"
+echo "Installed-Size: $(dpkg-deb -f "$deb" Installed-Size) KiB"
 files=$(dpkg-deb -c "$deb" | awk '{print $6}')
 for f in ./usr/bin/eomc ./usr/lib/libeomc_runtime.a ./usr/include/eomc/simulation.hpp \
          ./usr/include/eomc/generated_model.hpp ./usr/include/eomc/python_model.hpp \
@@ -23,8 +26,48 @@ echo "Depends: $depends"
 for p in libginac11 libcln6 libfmt9 libeigen3-dev libfmt-dev libsundials-dev; do
   grep -qE "(^|, )$p( |,|$)" <<<"$depends" || { echo "FAIL: Depends lacks $p" >&2; exit 1; }
 done
-# The packaged command runs (unpacked, not installed: dpkg -i would change this machine's /usr).
 dpkg-deb -x "$deb" "$tmp/root"
+
+# Stripped: no ELF file of the package, and no member of its static library, has debug sections.
+while IFS= read -r f; do
+  if readelf -S --wide "$f" 2>/dev/null | grep -q '\.debug_info'; then echo "FAIL: ${f#"$tmp/root"} has debug information" >&2; exit 1; fi
+done < <(find "$tmp/root" -type f \( -name '*.a' -o -name '*.so' -o -perm -u+x \))
+# ... which the debug packages keep: the command's by build id, the library as built.
+ddeb=$(ls "$tmp"/eomc-dbgsym_"$version"_*.ddeb) || { echo "FAIL: no eomc-dbgsym package" >&2; exit 1; }
+id=$(readelf -n "$tmp/root/usr/bin/eomc" | sed -n 's/.*Build ID: \(..\)\(.*\)/\1\/\2/p')
+dpkg-deb -c "$ddeb" | grep -q "/usr/lib/debug/.build-id/$id.debug" || { echo "FAIL: eomc-dbgsym lacks the command's debug file $id" >&2; exit 1; }
+dbg=$(ls "$tmp"/eomc-dbg_"$version"_*.deb) || { echo "FAIL: no eomc-dbg package" >&2; exit 1; }
+dpkg-deb -x "$dbg" "$tmp/dbg"
+readelf -S --wide "$tmp/dbg/usr/lib/debug/usr/lib/libeomc_runtime.a" | grep -q '\.debug_info' ||
+  { echo "FAIL: eomc-dbg's runtime library has no debug information" >&2; exit 1; }
+echo "debug information apart: $(basename "$ddeb") ($id), $(basename "$dbg")"
+
+# Depends, exactly: the packages of what the binaries link (NEEDED, resolved by ldd, owned per
+# dpkg -S; dpkg-shlibdeps may name a library's package once for several of its files), then the
+# packages a consumer builds with.
+# The package owning a library file (usrmerge: dpkg may record it under /lib or /usr/lib).
+owner() {
+  local real; real=$(readlink -f "$1")
+  for p in "$real" "$1" "${real/#\/usr\/lib\//\/lib\/}"; do
+    o=$(dpkg -S "$p" 2>/dev/null | head -1 | cut -d: -f1)
+    if [ -n "$o" ]; then echo "$o"; return; fi
+  done
+  echo "unowned:$1"
+}
+linked=$(find "$tmp/root" -type f \( -name '*.so' -o -perm -u+x \) | while IFS= read -r f; do
+    file -b "$f" | grep -q '^ELF' || continue
+    for lib in $(objdump -p "$f" | awk '$1 == "NEEDED" {print $2}'); do
+      owner "$(ldd "$f" | awk -v l="$lib" '$1 == l {print $3}')"
+    done
+  done | sort -u)
+consumers="libeigen3-dev libfmt-dev libsundials-dev g++"
+if [ -n "${4:-}" ]; then consumers="$consumers python3 python3-numpy"; fi
+want=$( (echo "$linked"; tr ' ' '\n' <<<"$consumers") | sort -u)
+got=$(sed 's/ *([^)]*)//g; s/, /\n/g' <<<"$depends" | sort -u)
+[ "$got" = "$want" ] || { echo "FAIL: Depends is not what the binaries link plus the consumers' packages:" >&2; diff <(echo "$want") <(echo "$got") >&2; exit 1; }
+echo "Depends are what the binaries link: $(tr '\n' ' ' <<<"$linked")"
+
+# The packaged command runs (unpacked, not installed: dpkg -i would change this machine's /usr).
 v=$("$tmp/root/usr/bin/eomc" --version)
 echo "$v"
 grep -q "^eomc $version (GiNaC " <<<"$v" || { echo "FAIL: the packaged eomc --version printed '$v'" >&2; exit 1; }

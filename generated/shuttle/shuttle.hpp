@@ -5,105 +5,168 @@
 #include <array>
 #include <string_view>
 
-#include <Eigen/Dense>
-
-#include "eomc/generated_model.hpp"
+#include "eomc/emitted_linear_model.hpp"
 
 namespace eomc::generated::shuttle {
 
-// Every plain parameter with the model's default; derived ones follow from these in the setup.
+// Indices into x, u and the outputs by name: state::x1, input::y11, output::K11. A name that is a
+// C++ keyword or a standard macro has a trailing '_', other characters than letters, digits and
+// '_' (an output's dots) are '_' (docs/cpp-api.md, "Names").
+namespace state {
+inline constexpr int z1 = 0;
+inline constexpr int z2 = 1;
+inline constexpr int z3 = 2;
+inline constexpr int z4 = 3;
+inline constexpr int z5 = 4;
+inline constexpr int z6 = 5;
+inline constexpr int z7 = 6;
+inline constexpr int z8 = 7;
+inline constexpr int phi1 = 8;
+inline constexpr int phi2 = 9;
+inline constexpr int phi3 = 10;
+inline constexpr int phi4 = 11;
+inline constexpr int phi5 = 12;
+inline constexpr int phi6 = 13;
+inline constexpr int phi7 = 14;
+inline constexpr int phi8 = 15;
+inline constexpr int x1 = 16;
+inline constexpr int x2 = 17;
+inline constexpr int x3 = 18;
+inline constexpr int x4 = 19;
+inline constexpr int x5 = 20;
+inline constexpr int x6 = 21;
+inline constexpr int x7 = 22;
+inline constexpr int x8 = 23;
+inline constexpr int z1_dot = 24;
+inline constexpr int z2_dot = 25;
+inline constexpr int z3_dot = 26;
+inline constexpr int z4_dot = 27;
+inline constexpr int z5_dot = 28;
+inline constexpr int z6_dot = 29;
+inline constexpr int z7_dot = 30;
+inline constexpr int z8_dot = 31;
+inline constexpr int phi1_dot = 32;
+inline constexpr int phi2_dot = 33;
+inline constexpr int phi3_dot = 34;
+inline constexpr int phi4_dot = 35;
+inline constexpr int phi5_dot = 36;
+inline constexpr int phi6_dot = 37;
+inline constexpr int phi7_dot = 38;
+inline constexpr int phi8_dot = 39;
+inline constexpr int x1_dot = 40;
+inline constexpr int x2_dot = 41;
+inline constexpr int x3_dot = 42;
+inline constexpr int x4_dot = 43;
+inline constexpr int x5_dot = 44;
+inline constexpr int x6_dot = 45;
+inline constexpr int x7_dot = 46;
+inline constexpr int x8_dot = 47;
+}  // namespace state
+
+namespace input {
+}  // namespace input
+
+namespace output {
+}  // namespace output
+
+// Every plain parameter, named as in the model, with the model's default; derived ones follow
+// from these in the setup.
 struct Params {
-  double P_M1 = 0.08291;  // "lb s^2/in: mass element 1 (Booster lower bulkhead), MASS(1,1)=MASS(17,17), line 1472-1487, legible"
-  double P_M2 = 0.01768;  // "lb s^2/in: mass element 2 (Booster lower tank top / skirt), MASS(2,2)=MASS(18,18), line 1472-1487, ocr-fixed"
-  double P_M3 = 0.03334;  // "lb s^2/in: mass element 3 (Booster upper tank bottom), MASS(3,3)=MASS(19,19), line 1472-1487, legible"
-  double P_M4 = 0.03037;  // "lb s^2/in: mass element 4 (Booster top disk), MASS(4,4)=MASS(20,20), line 1472-1487, ocr-fixed"
-  double P_M5 = 0.005715;  // "lb s^2/in: mass element 5 (Orbiter lower bulkhead), MASS(5,5)=MASS(21,21), line 1472-1487, ocr-fixed"
-  double P_M6 = 0.004755;  // "lb s^2/in: mass element 6 (Orbiter lower tank cap / skirt), MASS(6,6)=MASS(22,22), line 1472-1487, ocr-fixed"
-  double P_M7 = 0.004885;  // "lb s^2/in: mass element 7 (Orbiter upper tank bulkhead), MASS(7,7)=MASS(23,23), line 1472-1487, legible"
-  double P_M8 = 0.005208;  // "lb s^2/in: mass element 8 (Orbiter top cap), MASS(8,8)=MASS(24,24), line 1472-1487, ocr-fixed"
-  double P_J1 = 0.705;  // "lb s^2 in: pitch inertia of M1, MASS(9,9), line 1496-1511, ocr-fixed (exponent sign garbled)"
-  double P_J2 = 0.209;  // "lb s^2 in: pitch inertia of M2, MASS(10,10), line 1496-1511, ocr-fixed"
-  double P_J3 = 0.3255;  // "lb s^2 in: pitch inertia of M3, MASS(11,11), line 1496-1511, ocr-fixed"
-  double P_J4 = 0.1721;  // "lb s^2 in: pitch inertia of M4, MASS(12,12), line 1496-1511, ocr-fixed (exponent -1)"
-  double P_J5 = 0.02782;  // "lb s^2 in: pitch inertia of M5, MASS(13,13), line 1496-1511, ocr-fixed"
-  double P_J6 = 0.02545;  // "lb s^2 in: pitch inertia of M6, MASS(14,14), line 1496-1511, ambiguous 4th digit (2.540..2.549E-2)"
-  double P_J7 = 0.02582;  // "lb s^2 in: pitch inertia of M7, MASS(15,15), line 1496-1511, ocr-fixed"
-  double P_J8 = 0.01643;  // "lb s^2 in: pitch inertia of M8, MASS(16,16) (printed (15,16)), line 1496-1511, ocr-fixed"
-  double P_l1 = 14.5;  // "in: effective length of Booster lower tank (shell 1, M1-M2), Table I line 203, inferred"
-  double P_l2 = 7.5;  // "in: effective length of Booster skirt (shell 2, M2-M3), Table I line 204, inferred"
-  double P_l3 = 14.5;  // "in: effective length of Booster upper tank (shell 3, M3-M4), Table I line 202, inferred"
-  double P_l5 = 8.5;  // "in: effective length of Orbiter lower tank (shell 5, M5-M6), Table II line 224, inferred"
-  double P_l6 = 6;  // "in: effective length of Orbiter skirt (shell 6, M6-M7), Table II line 225, inferred"
-  double P_l7 = 8.5;  // "in: effective length of Orbiter upper tank (shell 7, M7-M8), Table II line 223, inferred"
-  double P_RB = 5;  // "in: Booster shell radius (ID 10.0/2), DATA RO,RB line 1185, ocr-fixed"
-  double P_RO = 3;  // "in: Orbiter shell radius (ID 6.0/2), DATA RO,RB line 1185, ocr-fixed"
-  double P_R2 = 5;  // "in: Booster skirt radius, taken = RB (brief P R2, assumed; A2)"
-  double P_D1 = 1.125;  // "in: strongback neutral axis to Booster shell, section 9-10, DATA line 1185, ocr-fixed"
-  double P_D2 = 1.125;  // "in: strongback neutral axis to Booster shell, section 10-12 (brief P D2, ambiguous; = D1, A3)"
-  double P_D3 = 1.125;  // "in: strongback neutral axis to Booster shell, section 12-14 (brief P D3, ambiguous; = D1, A3)"
-  double P_D4 = 0.375;  // "in: backstrap neutral axis to Orbiter shell, section 15-17, DATA line 1185, ocr-fixed"
-  double P_a = 2.25;  // "in: node 10 (M2) to node 11 on the Booster strongback, DATA A line 1184, ocr-fixed"
-  double P_c = 7.875;  // "in: node 12 (M3) to coupling node 13 (Orbiter position, Table V.A c = 7.87), DATA C line 1184, ocr-fixed"
-  double P_d = 5;  // "in: node 15 (M6) to coupling node 16 on the Orbiter backstrap, DATA line 1184 (brief P d, ambiguous; A4)"
-  double P_delta1 = 0.005;  // "in: wall thickness shell 1 (302 stainless), Table I line 203, legible"
-  double P_delta2 = 0.025;  // "in: wall thickness shell 2 (Booster skirt, 6061-T6), Table I line 204, legible"
-  double P_delta3 = 0.005;  // "in: wall thickness shell 3 (302 stainless), Table I line 202, legible"
-  double P_delta5 = 0.00984;  // "in: corrected wall thickness shell 5 (nominal 0.012), line 618, legible"
-  double P_delta6 = 0.02;  // "in: wall thickness shell 6 (Orbiter skirt, 1100-H14), Table II line 225, legible"
-  double P_delta7 = 0.00984;  // "in: wall thickness shell 7, = delta5, line 618, legible"
-  double P_E1 = 29000000;  // "psi: Young's modulus shell 1, DATA E line 1186 / Table I, ocr-fixed"
-  double P_E2 = 10000000;  // "psi: Young's modulus shell 2, DATA line 1186 / Table I, ocr-fixed"
-  double P_E3 = 29000000;  // "psi: Young's modulus shell 3, DATA line 1186 / Table I, ocr-fixed"
-  double P_E5 = 10000000;  // "psi: Young's modulus shell 5, DATA line 1186 / Table II, ocr-fixed"
-  double P_E6 = 10000000;  // "psi: Young's modulus shell 6, DATA line 1186 / Table II, ocr-fixed"
-  double P_E7 = 10000000;  // "psi: Young's modulus shell 7, DATA line 1186 / Table II, ocr-fixed"
-  double P_GST = 11200000;  // "psi: shear modulus of steel (shells 1, 3), DATA GST line 1182 (brief P G_steel, ambiguous; A5)"
-  double P_GAL = 4000000;  // "psi: shear modulus of aluminium (shells 2 assumed, 5, 6, 7), DATA GAL line 1182, ocr-fixed"
-  double P_KCAP1 = 348000;  // "lb/in: K1, Booster lower tank axial spring, measured, line 610 / input card line 1104, legible"
-  double P_KCAP2 = 736000;  // "lb/in: K2, Booster skirt axial spring, measured, line 611 / listing 1224, legible"
-  double P_KF6 = 0.3;  // "-: correction factor of the Orbiter skirt spring K6, listing line 1227 (KCAP6 = 2 PI RO E6 DEL(6)/L6 * .30), legible"
-  double P_KUP1 = 183330;  // "lb/in: K(1), strongback axial spring 9-10, line 612, legible"
-  double P_KUP2 = 535710;  // "lb/in: K(2), strongback axial spring 10-12, line 613, legible"
-  double P_KUP3 = 349210;  // "lb/in: K(3), strongback axial spring 12-13, line 614, legible"
-  double P_KBUP3 = 385960;  // "lb/in: Kbar(3), strongback axial spring 13-14, line 616, legible"
-  double P_KUP4 = 1208300;  // "lb/in: K(4), backstrap axial spring 15-16, line 615, legible"
-  double P_KBUP4 = 1208300;  // "lb/in: Kbar(4), backstrap axial spring 16-17, line 617, legible"
-  double P_S1 = 26000;  // "in lb/rad: torsional spring at joint 9 (phi1-phi9); not printed, assumed = S5 (brief P S1; A10)"
-  double P_S2 = 26000;  // "in lb/rad: torsional spring at joint 10 (phi2-phi10); not printed, assumed = S5 (brief P S2; A10)"
-  double P_S3 = 26000;  // "in lb/rad: torsional spring at joint 12 (phi3-phi12); not printed, assumed = S5 (brief P S3; A10)"
-  double P_S4 = 26000;  // "in lb/rad: torsional spring at joint 14 (phi4-phi14); not printed, assumed = S5 (brief P S4; A10)"
-  double P_S5 = 26000;  // "in lb/rad: torsional spring at joint 15 (phi6-phi15), line 620, legible"
-  double P_S7 = 26000;  // "in lb/rad: torsional spring at joint 17 (phi7-phi17), line 620, legible"
-  double P_EUPB = 10000000;  // "psi: Young's modulus of the 6063-T5 Booster strongback tube, sections 9-14 (brief P E(1..3)J(1..3), assumed reference set)"
-  double P_EUPO = 10000000;  // "psi: Young's modulus of the Orbiter backstrap, sections 15-17, taken = the strongback tube (brief P E(4)J(4), assumed reference set)"
-  double P_bSB = 1.5;  // "in: outer side of the square strongback tube 1-1/2 x 1-1/2 x 1/8, line 194"
-  double P_tSB = 0.125;  // "in: wall of the square strongback tube, line 194"
-  double P_ES = 30000000;  // "psi: coupling parameter card ES (line 1106): 3.0E7 coupled, 0.0 uncoupled"
-  double P_ES0 = 30000000;  // "psi: card value ES for which the coupling constants of lines 625-632 were chosen (coupled runs, line 1106)"
-  double P_KUP6_0 = 267700;  // "lb/in: K(6), vertical coupling spring z13-z16 at ES = ES0, line 631, legible"
-  double P_KUP7_0 = 9967.2;  // "lb/in: K(7), horizontal coupling spring x13-x16 at ES = ES0, line 632, legible"
-  double P_S6_0 = 39027;  // "in lb/rad: S6, torsional coupling spring phi13-phi16 at ES = ES0, line 629, legible"
-  double P_level1 = 0;  // "-: liquid level h1/l1 of the Booster lower tank (tank 1): 0 = empty (TANK = 0 topology for this tank), 0.983 = full (line 733); 0 \074 level \074= 1"
-  double P_level3 = 0;  // "-: liquid level h3/l3 of the Booster upper tank (tank 3): 0 = empty (TANK = 0 topology for this tank), 0.983 = full (line 733); 0 \074 level \074= 1"
-  double P_level5 = 0;  // "-: liquid level h5/l5 of the Orbiter lower tank (tank 5): 0 = empty (TANK = 0 topology for this tank), 0.983 = full (line 733); 0 \074 level \074= 1"
-  double P_level7 = 0;  // "-: liquid level h7/l7 of the Orbiter upper tank (tank 7): 0 = empty (TANK = 0 topology for this tank), 0.983 = full (line 733); 0 \074 level \074= 1"
-  double P_rho1 = 9.350151519075864e-05;  // "lb s^2/in^4: density of the liquid in tank 1: distilled water (line 665; brief P rho, assumed)"
-  double P_rho3 = 9.350151519075864e-05;  // "lb s^2/in^4: density of the liquid in tank 3: distilled water (line 665; brief P rho, assumed)"
-  double P_rho5 = 9.350151519075864e-05;  // "lb s^2/in^4: density of the liquid in tank 5: distilled water (line 665; brief P rho, assumed)"
-  double P_rho7 = 9.350151519075864e-05;  // "lb s^2/in^4: density of the liquid in tank 7: distilled water (line 665; brief P rho, assumed)"
-  double P_nu1 = 0.3;  // "-: Poisson ratio of tank shell 1, 302 stainless steel (brief P nu, assumed: values lost, NU(7)/NUST declared lines 1130-1135)"
-  double P_nu3 = 0.3;  // "-: Poisson ratio of tank shell 3, 302 stainless steel (brief P nu, assumed: values lost, NU(7)/NUST declared lines 1130-1135)"
-  double P_nu5 = 0.33;  // "-: Poisson ratio of tank shell 5, 1100-H14 aluminium (brief P nu, assumed: values lost, NU(7)/NUST declared lines 1130-1135)"
-  double P_nu7 = 0.33;  // "-: Poisson ratio of tank shell 7, 1100-H14 aluminium (brief P nu, assumed: values lost, NU(7)/NUST declared lines 1130-1135)"
-  double P_g = 386.09;  // "in/s^2: gravitational acceleration (brief P g, assumed; the program value is not legible)"
+  double M1 = 0.08291;  // "lb s^2/in: mass element 1 (Booster lower bulkhead), MASS(1,1)=MASS(17,17), line 1472-1487, legible"
+  double M2 = 0.01768;  // "lb s^2/in: mass element 2 (Booster lower tank top / skirt), MASS(2,2)=MASS(18,18), line 1472-1487, ocr-fixed"
+  double M3 = 0.03334;  // "lb s^2/in: mass element 3 (Booster upper tank bottom), MASS(3,3)=MASS(19,19), line 1472-1487, legible"
+  double M4 = 0.03037;  // "lb s^2/in: mass element 4 (Booster top disk), MASS(4,4)=MASS(20,20), line 1472-1487, ocr-fixed"
+  double M5 = 0.005715;  // "lb s^2/in: mass element 5 (Orbiter lower bulkhead), MASS(5,5)=MASS(21,21), line 1472-1487, ocr-fixed"
+  double M6 = 0.004755;  // "lb s^2/in: mass element 6 (Orbiter lower tank cap / skirt), MASS(6,6)=MASS(22,22), line 1472-1487, ocr-fixed"
+  double M7 = 0.004885;  // "lb s^2/in: mass element 7 (Orbiter upper tank bulkhead), MASS(7,7)=MASS(23,23), line 1472-1487, legible"
+  double M8 = 0.005208;  // "lb s^2/in: mass element 8 (Orbiter top cap), MASS(8,8)=MASS(24,24), line 1472-1487, ocr-fixed"
+  double J1 = 0.705;  // "lb s^2 in: pitch inertia of M1, MASS(9,9), line 1496-1511, ocr-fixed (exponent sign garbled)"
+  double J2 = 0.209;  // "lb s^2 in: pitch inertia of M2, MASS(10,10), line 1496-1511, ocr-fixed"
+  double J3 = 0.3255;  // "lb s^2 in: pitch inertia of M3, MASS(11,11), line 1496-1511, ocr-fixed"
+  double J4 = 0.1721;  // "lb s^2 in: pitch inertia of M4, MASS(12,12), line 1496-1511, ocr-fixed (exponent -1)"
+  double J5 = 0.02782;  // "lb s^2 in: pitch inertia of M5, MASS(13,13), line 1496-1511, ocr-fixed"
+  double J6 = 0.02545;  // "lb s^2 in: pitch inertia of M6, MASS(14,14), line 1496-1511, ambiguous 4th digit (2.540..2.549E-2)"
+  double J7 = 0.02582;  // "lb s^2 in: pitch inertia of M7, MASS(15,15), line 1496-1511, ocr-fixed"
+  double J8 = 0.01643;  // "lb s^2 in: pitch inertia of M8, MASS(16,16) (printed (15,16)), line 1496-1511, ocr-fixed"
+  double l1 = 14.5;  // "in: effective length of Booster lower tank (shell 1, M1-M2), Table I line 203, inferred"
+  double l2 = 7.5;  // "in: effective length of Booster skirt (shell 2, M2-M3), Table I line 204, inferred"
+  double l3 = 14.5;  // "in: effective length of Booster upper tank (shell 3, M3-M4), Table I line 202, inferred"
+  double l5 = 8.5;  // "in: effective length of Orbiter lower tank (shell 5, M5-M6), Table II line 224, inferred"
+  double l6 = 6;  // "in: effective length of Orbiter skirt (shell 6, M6-M7), Table II line 225, inferred"
+  double l7 = 8.5;  // "in: effective length of Orbiter upper tank (shell 7, M7-M8), Table II line 223, inferred"
+  double RB = 5;  // "in: Booster shell radius (ID 10.0/2), DATA RO,RB line 1185, ocr-fixed"
+  double RO = 3;  // "in: Orbiter shell radius (ID 6.0/2), DATA RO,RB line 1185, ocr-fixed"
+  double R2 = 5;  // "in: Booster skirt radius, taken = RB (brief P R2, assumed; A2)"
+  double D1 = 1.125;  // "in: strongback neutral axis to Booster shell, section 9-10, DATA line 1185, ocr-fixed"
+  double D2 = 1.125;  // "in: strongback neutral axis to Booster shell, section 10-12 (brief P D2, ambiguous; = D1, A3)"
+  double D3 = 1.125;  // "in: strongback neutral axis to Booster shell, section 12-14 (brief P D3, ambiguous; = D1, A3)"
+  double D4 = 0.375;  // "in: backstrap neutral axis to Orbiter shell, section 15-17, DATA line 1185, ocr-fixed"
+  double a = 2.25;  // "in: node 10 (M2) to node 11 on the Booster strongback, DATA A line 1184, ocr-fixed"
+  double c = 7.875;  // "in: node 12 (M3) to coupling node 13 (Orbiter position, Table V.A c = 7.87), DATA C line 1184, ocr-fixed"
+  double d = 5;  // "in: node 15 (M6) to coupling node 16 on the Orbiter backstrap, DATA line 1184 (brief P d, ambiguous; A4)"
+  double delta1 = 0.005;  // "in: wall thickness shell 1 (302 stainless), Table I line 203, legible"
+  double delta2 = 0.025;  // "in: wall thickness shell 2 (Booster skirt, 6061-T6), Table I line 204, legible"
+  double delta3 = 0.005;  // "in: wall thickness shell 3 (302 stainless), Table I line 202, legible"
+  double delta5 = 0.00984;  // "in: corrected wall thickness shell 5 (nominal 0.012), line 618, legible"
+  double delta6 = 0.02;  // "in: wall thickness shell 6 (Orbiter skirt, 1100-H14), Table II line 225, legible"
+  double delta7 = 0.00984;  // "in: wall thickness shell 7, = delta5, line 618, legible"
+  double E1 = 29000000;  // "psi: Young's modulus shell 1, DATA E line 1186 / Table I, ocr-fixed"
+  double E2 = 10000000;  // "psi: Young's modulus shell 2, DATA line 1186 / Table I, ocr-fixed"
+  double E3 = 29000000;  // "psi: Young's modulus shell 3, DATA line 1186 / Table I, ocr-fixed"
+  double E5 = 10000000;  // "psi: Young's modulus shell 5, DATA line 1186 / Table II, ocr-fixed"
+  double E6 = 10000000;  // "psi: Young's modulus shell 6, DATA line 1186 / Table II, ocr-fixed"
+  double E7 = 10000000;  // "psi: Young's modulus shell 7, DATA line 1186 / Table II, ocr-fixed"
+  double GST = 11200000;  // "psi: shear modulus of steel (shells 1, 3), DATA GST line 1182 (brief P G_steel, ambiguous; A5)"
+  double GAL = 4000000;  // "psi: shear modulus of aluminium (shells 2 assumed, 5, 6, 7), DATA GAL line 1182, ocr-fixed"
+  double KCAP1 = 348000;  // "lb/in: K1, Booster lower tank axial spring, measured, line 610 / input card line 1104, legible"
+  double KCAP2 = 736000;  // "lb/in: K2, Booster skirt axial spring, measured, line 611 / listing 1224, legible"
+  double KF6 = 0.3;  // "-: correction factor of the Orbiter skirt spring K6, listing line 1227 (KCAP6 = 2 PI RO E6 DEL(6)/L6 * .30), legible"
+  double KUP1 = 183330;  // "lb/in: K(1), strongback axial spring 9-10, line 612, legible"
+  double KUP2 = 535710;  // "lb/in: K(2), strongback axial spring 10-12, line 613, legible"
+  double KUP3 = 349210;  // "lb/in: K(3), strongback axial spring 12-13, line 614, legible"
+  double KBUP3 = 385960;  // "lb/in: Kbar(3), strongback axial spring 13-14, line 616, legible"
+  double KUP4 = 1208300;  // "lb/in: K(4), backstrap axial spring 15-16, line 615, legible"
+  double KBUP4 = 1208300;  // "lb/in: Kbar(4), backstrap axial spring 16-17, line 617, legible"
+  double S1 = 26000;  // "in lb/rad: torsional spring at joint 9 (phi1-phi9); not printed, assumed = S5 (brief P S1; A10)"
+  double S2 = 26000;  // "in lb/rad: torsional spring at joint 10 (phi2-phi10); not printed, assumed = S5 (brief P S2; A10)"
+  double S3 = 26000;  // "in lb/rad: torsional spring at joint 12 (phi3-phi12); not printed, assumed = S5 (brief P S3; A10)"
+  double S4 = 26000;  // "in lb/rad: torsional spring at joint 14 (phi4-phi14); not printed, assumed = S5 (brief P S4; A10)"
+  double S5 = 26000;  // "in lb/rad: torsional spring at joint 15 (phi6-phi15), line 620, legible"
+  double S7 = 26000;  // "in lb/rad: torsional spring at joint 17 (phi7-phi17), line 620, legible"
+  double EUPB = 10000000;  // "psi: Young's modulus of the 6063-T5 Booster strongback tube, sections 9-14 (brief P E(1..3)J(1..3), assumed reference set)"
+  double EUPO = 10000000;  // "psi: Young's modulus of the Orbiter backstrap, sections 15-17, taken = the strongback tube (brief P E(4)J(4), assumed reference set)"
+  double bSB = 1.5;  // "in: outer side of the square strongback tube 1-1/2 x 1-1/2 x 1/8, line 194"
+  double tSB = 0.125;  // "in: wall of the square strongback tube, line 194"
+  double ES = 30000000;  // "psi: coupling parameter card ES (line 1106): 3.0E7 coupled, 0.0 uncoupled"
+  double ES0 = 30000000;  // "psi: card value ES for which the coupling constants of lines 625-632 were chosen (coupled runs, line 1106)"
+  double KUP6_0 = 267700;  // "lb/in: K(6), vertical coupling spring z13-z16 at ES = ES0, line 631, legible"
+  double KUP7_0 = 9967.2;  // "lb/in: K(7), horizontal coupling spring x13-x16 at ES = ES0, line 632, legible"
+  double S6_0 = 39027;  // "in lb/rad: S6, torsional coupling spring phi13-phi16 at ES = ES0, line 629, legible"
+  double level1 = 0;  // "-: liquid level h1/l1 of the Booster lower tank (tank 1): 0 = empty (TANK = 0 topology for this tank), 0.983 = full (line 733); 0 \074 level \074= 1"
+  double level3 = 0;  // "-: liquid level h3/l3 of the Booster upper tank (tank 3): 0 = empty (TANK = 0 topology for this tank), 0.983 = full (line 733); 0 \074 level \074= 1"
+  double level5 = 0;  // "-: liquid level h5/l5 of the Orbiter lower tank (tank 5): 0 = empty (TANK = 0 topology for this tank), 0.983 = full (line 733); 0 \074 level \074= 1"
+  double level7 = 0;  // "-: liquid level h7/l7 of the Orbiter upper tank (tank 7): 0 = empty (TANK = 0 topology for this tank), 0.983 = full (line 733); 0 \074 level \074= 1"
+  double rho1 = 9.350151519075864e-05;  // "lb s^2/in^4: density of the liquid in tank 1: distilled water (line 665; brief P rho, assumed)"
+  double rho3 = 9.350151519075864e-05;  // "lb s^2/in^4: density of the liquid in tank 3: distilled water (line 665; brief P rho, assumed)"
+  double rho5 = 9.350151519075864e-05;  // "lb s^2/in^4: density of the liquid in tank 5: distilled water (line 665; brief P rho, assumed)"
+  double rho7 = 9.350151519075864e-05;  // "lb s^2/in^4: density of the liquid in tank 7: distilled water (line 665; brief P rho, assumed)"
+  double nu1 = 0.3;  // "-: Poisson ratio of tank shell 1, 302 stainless steel (brief P nu, assumed: values lost, NU(7)/NUST declared lines 1130-1135)"
+  double nu3 = 0.3;  // "-: Poisson ratio of tank shell 3, 302 stainless steel (brief P nu, assumed: values lost, NU(7)/NUST declared lines 1130-1135)"
+  double nu5 = 0.33;  // "-: Poisson ratio of tank shell 5, 1100-H14 aluminium (brief P nu, assumed: values lost, NU(7)/NUST declared lines 1130-1135)"
+  double nu7 = 0.33;  // "-: Poisson ratio of tank shell 7, 1100-H14 aluminium (brief P nu, assumed: values lost, NU(7)/NUST declared lines 1130-1135)"
+  double g = 386.09;  // "in/s^2: gravitational acceleration (brief P g, assumed; the program value is not legible)"
 };
 
-class System final : public eomc::rt::GeneratedModel {
+class System final : public eomc::rt::EmittedLinearModel {
  public:
   static constexpr int kCoordinates = 24, kStates = 48, kRoadInputs = 0, kLoads = 0, kInputs = 0, kOutputs = 0;
   static constexpr std::array<const char*, 24> kCoordinateNames = {"z1", "z2", "z3", "z4", "z5", "z6", "z7", "z8", "phi1", "phi2", "phi3", "phi4", "phi5", "phi6", "phi7", "phi8", "x1", "x2", "x3", "x4", "x5", "x6", "x7", "x8"};
   static constexpr std::array<const char*, 0> kInputNames = {};
   static constexpr std::array<const char*, 0> kOutputNames = {};
+  // Outputs that are identically zero at every parameter value (reactions no force excites, such
+  // as the implicit guide of a direction the model never moves in): kept, so that the indices
+  // are the derivation's, and listed here.
+  static constexpr std::array<int, 0> kZeroOutputs = {};
 
   explicit System(const Params& p = Params{});
   // Recomputes the constant matrices after a change of params().
@@ -120,15 +183,12 @@ class System final : public eomc::rt::GeneratedModel {
   const char* output_name(int i) const override { return kOutputNames[static_cast<size_t>(i)]; }
   int rhs(double t, const double* x, const double* u, double* dx) const override;
   void outputs(const double* x, const double* u, double* out) const override;
-  const Eigen::MatrixXd& A() const override { return A_; }
-  const Eigen::MatrixXd& B() const override { return B_; }
   bool set_parameter(std::string_view name, double value) override;
 
  private:
   Params params_;
   std::array<double, 246> g_{};  // structural nonzeros of G (q'' = G [x; u]) in rhs()'s lane order
   std::array<double, 1> z_{};  // structural nonzeros of the output matrix
-  Eigen::MatrixXd A_, B_;
 };
 
 }  // namespace eomc::generated::shuttle

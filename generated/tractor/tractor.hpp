@@ -5,129 +5,322 @@
 #include <array>
 #include <string_view>
 
-#include <Eigen/Dense>
-
-#include "eomc/generated_model.hpp"
+#include "eomc/emitted_linear_model.hpp"
 
 namespace eomc::generated::tractor {
 
-// Every plain parameter with the model's default; derived ones follow from these in the setup.
+// Indices into x, u and the outputs by name: state::x1, input::y11, output::K11. A name that is a
+// C++ keyword or a standard macro has a trailing '_', other characters than letters, digits and
+// '_' (an output's dots) are '_' (docs/cpp-api.md, "Names").
+namespace state {
+inline constexpr int x1 = 0;
+inline constexpr int x2 = 1;
+inline constexpr int x3 = 2;
+inline constexpr int x4 = 3;
+inline constexpr int x5 = 4;
+inline constexpr int x6 = 5;
+inline constexpr int x7 = 6;
+inline constexpr int x8 = 7;
+inline constexpr int x9 = 8;
+inline constexpr int x10 = 9;
+inline constexpr int x11 = 10;
+inline constexpr int x12 = 11;
+inline constexpr int x13 = 12;
+inline constexpr int x14 = 13;
+inline constexpr int x15 = 14;
+inline constexpr int x16 = 15;
+inline constexpr int x17 = 16;
+inline constexpr int x18 = 17;
+inline constexpr int x19 = 18;
+inline constexpr int x20 = 19;
+inline constexpr int x21 = 20;
+inline constexpr int x22 = 21;
+inline constexpr int x23 = 22;
+inline constexpr int x24 = 23;
+inline constexpr int x25 = 24;
+inline constexpr int x26 = 25;
+inline constexpr int x27 = 26;
+inline constexpr int x28 = 27;
+inline constexpr int x29 = 28;
+inline constexpr int x1_dot = 29;
+inline constexpr int x2_dot = 30;
+inline constexpr int x3_dot = 31;
+inline constexpr int x4_dot = 32;
+inline constexpr int x5_dot = 33;
+inline constexpr int x6_dot = 34;
+inline constexpr int x7_dot = 35;
+inline constexpr int x8_dot = 36;
+inline constexpr int x9_dot = 37;
+inline constexpr int x10_dot = 38;
+inline constexpr int x11_dot = 39;
+inline constexpr int x12_dot = 40;
+inline constexpr int x13_dot = 41;
+inline constexpr int x14_dot = 42;
+inline constexpr int x15_dot = 43;
+inline constexpr int x16_dot = 44;
+inline constexpr int x17_dot = 45;
+inline constexpr int x18_dot = 46;
+inline constexpr int x19_dot = 47;
+inline constexpr int x20_dot = 48;
+inline constexpr int x21_dot = 49;
+inline constexpr int x22_dot = 50;
+inline constexpr int x23_dot = 51;
+inline constexpr int x24_dot = 52;
+inline constexpr int x25_dot = 53;
+inline constexpr int x26_dot = 54;
+inline constexpr int x27_dot = 55;
+inline constexpr int x28_dot = 56;
+inline constexpr int x29_dot = 57;
+}  // namespace state
+
+namespace input {
+inline constexpr int y11 = 0;
+inline constexpr int y12 = 1;
+inline constexpr int y13 = 2;
+inline constexpr int y21 = 3;
+inline constexpr int y22 = 4;
+inline constexpr int y23 = 5;
+inline constexpr int y31 = 6;
+inline constexpr int y32 = 7;
+inline constexpr int y33 = 8;
+inline constexpr int y41 = 9;
+inline constexpr int y42 = 10;
+inline constexpr int y43 = 11;
+inline constexpr int y71 = 12;
+inline constexpr int y72 = 13;
+inline constexpr int y73 = 14;
+inline constexpr int y81 = 15;
+inline constexpr int y82 = 16;
+inline constexpr int y83 = 17;
+inline constexpr int y11_dot = 18;
+inline constexpr int y12_dot = 19;
+inline constexpr int y13_dot = 20;
+inline constexpr int y21_dot = 21;
+inline constexpr int y22_dot = 22;
+inline constexpr int y23_dot = 23;
+inline constexpr int y31_dot = 24;
+inline constexpr int y32_dot = 25;
+inline constexpr int y33_dot = 26;
+inline constexpr int y41_dot = 27;
+inline constexpr int y42_dot = 28;
+inline constexpr int y43_dot = 29;
+inline constexpr int y71_dot = 30;
+inline constexpr int y72_dot = 31;
+inline constexpr int y73_dot = 32;
+inline constexpr int y81_dot = 33;
+inline constexpr int y82_dot = 34;
+inline constexpr int y83_dot = 35;
+inline constexpr int FDB1 = 36;
+inline constexpr int FDB2 = 37;
+inline constexpr int FDB3 = 38;
+}  // namespace input
+
+namespace output {
+inline constexpr int K11 = 0;
+inline constexpr int K12 = 1;
+inline constexpr int K13 = 2;
+inline constexpr int K21 = 3;
+inline constexpr int K22 = 4;
+inline constexpr int K23 = 5;
+inline constexpr int K31 = 6;
+inline constexpr int K32 = 7;
+inline constexpr int K33 = 8;
+inline constexpr int K41 = 9;
+inline constexpr int K42 = 10;
+inline constexpr int K43 = 11;
+inline constexpr int K71 = 12;
+inline constexpr int K72 = 13;
+inline constexpr int K73 = 14;
+inline constexpr int K81 = 15;
+inline constexpr int K82 = 16;
+inline constexpr int K83 = 17;
+inline constexpr int axle_left_inner_tip_FX = 18;
+inline constexpr int axle_left_inner_tip_FY = 19;
+inline constexpr int axle_left_inner_tip_FZ = 20;
+inline constexpr int axle_left_inner_tip_MX = 21;
+inline constexpr int axle_left_inner_tip_MY = 22;
+inline constexpr int axle_left_inner_tip_MZ = 23;
+inline constexpr int axle_left_inner_root_FX = 24;
+inline constexpr int axle_left_inner_root_FY = 25;
+inline constexpr int axle_left_inner_root_FZ = 26;
+inline constexpr int axle_left_inner_root_MX = 27;
+inline constexpr int axle_left_inner_root_MY = 28;
+inline constexpr int axle_left_inner_root_MZ = 29;
+inline constexpr int axle_left_outer_tip_FX = 30;
+inline constexpr int axle_left_outer_tip_FY = 31;
+inline constexpr int axle_left_outer_tip_FZ = 32;
+inline constexpr int axle_left_outer_tip_MX = 33;
+inline constexpr int axle_left_outer_tip_MY = 34;
+inline constexpr int axle_left_outer_tip_MZ = 35;
+inline constexpr int axle_left_outer_root_FX = 36;
+inline constexpr int axle_left_outer_root_FY = 37;
+inline constexpr int axle_left_outer_root_FZ = 38;
+inline constexpr int axle_left_outer_root_MX = 39;
+inline constexpr int axle_left_outer_root_MY = 40;
+inline constexpr int axle_left_outer_root_MZ = 41;
+inline constexpr int axle_right_inner_tip_FX = 42;
+inline constexpr int axle_right_inner_tip_FY = 43;
+inline constexpr int axle_right_inner_tip_FZ = 44;
+inline constexpr int axle_right_inner_tip_MX = 45;
+inline constexpr int axle_right_inner_tip_MY = 46;
+inline constexpr int axle_right_inner_tip_MZ = 47;
+inline constexpr int axle_right_inner_root_FX = 48;
+inline constexpr int axle_right_inner_root_FY = 49;
+inline constexpr int axle_right_inner_root_FZ = 50;
+inline constexpr int axle_right_inner_root_MX = 51;
+inline constexpr int axle_right_inner_root_MY = 52;
+inline constexpr int axle_right_inner_root_MZ = 53;
+inline constexpr int axle_right_outer_tip_FX = 54;
+inline constexpr int axle_right_outer_tip_FY = 55;
+inline constexpr int axle_right_outer_tip_FZ = 56;
+inline constexpr int axle_right_outer_tip_MX = 57;
+inline constexpr int axle_right_outer_tip_MY = 58;
+inline constexpr int axle_right_outer_tip_MZ = 59;
+inline constexpr int axle_right_outer_root_FX = 60;
+inline constexpr int axle_right_outer_root_FY = 61;
+inline constexpr int axle_right_outer_root_FZ = 62;
+inline constexpr int axle_right_outer_root_MX = 63;
+inline constexpr int axle_right_outer_root_MY = 64;
+inline constexpr int axle_right_outer_root_MZ = 65;
+inline constexpr int left_front_bearing_FX = 66;
+inline constexpr int left_front_bearing_FY = 67;
+inline constexpr int left_front_bearing_FZ = 68;
+inline constexpr int left_front_bearing_MX = 69;
+inline constexpr int left_front_bearing_MZ = 70;
+inline constexpr int right_front_bearing_FX = 71;
+inline constexpr int right_front_bearing_FY = 72;
+inline constexpr int right_front_bearing_FZ = 73;
+inline constexpr int right_front_bearing_MX = 74;
+inline constexpr int right_front_bearing_MZ = 75;
+inline constexpr int front_axle_pivot_FX = 76;
+inline constexpr int front_axle_pivot_FY = 77;
+inline constexpr int front_axle_pivot_FZ = 78;
+inline constexpr int front_axle_pivot_MY = 79;
+inline constexpr int front_axle_pivot_MZ = 80;
+}  // namespace output
+
+// Every plain parameter, named as in the model, with the model's default; derived ones follow
+// from these in the setup.
 struct Params {
-  double P_M1 = 1.83;  // "lb s^2/ft: mass of the left front wheel and tire"
-  double P_M2 = 1.83;  // "lb s^2/ft: mass of the right front wheel and tire"
-  double P_M3 = 11.33;  // "lb s^2/ft: mass of the inner left rear wheel and tire"
-  double P_M4 = 11.33;  // "lb s^2/ft: mass of the inner right rear wheel and tire"
-  double P_M5 = 128;  // "lb s^2/ft: mass of the main chassis"
-  double P_M6 = 5.1;  // "lb s^2/ft: mass of the front axle assembly"
-  double P_M7 = 11.33;  // "lb s^2/ft: mass of the outer left rear wheel and tire"
-  double P_M8 = 11.33;  // "lb s^2/ft: mass of the outer right rear wheel and tire"
-  double P_J1X = 0.57;  // "lb ft s^2: moment of inertia of M1 (left front wheel) about the X axis through its G"
-  double P_J1Y = 1.14;  // "lb ft s^2: moment of inertia of M1 (left front wheel) about the Y axis (spin axis) through its G"
-  double P_J1Z = 0.57;  // "lb ft s^2: moment of inertia of M1 (left front wheel) about the Z axis through its G"
-  double P_J2X = 0.57;  // "lb ft s^2: moment of inertia of M2 (right front wheel) about the X axis through its G"
-  double P_J2Y = 1.14;  // "lb ft s^2: moment of inertia of M2 (right front wheel) about the Y axis (spin axis) through its G"
-  double P_J2Z = 0.57;  // "lb ft s^2: moment of inertia of M2 (right front wheel) about the Z axis through its G"
-  double P_J3X = 11.33;  // "lb ft s^2: moment of inertia of M3 (inner left rear wheel) about the X axis through its G"
-  double P_J3Y = 22.66;  // "lb ft s^2: moment of inertia of M3 (inner left rear wheel) about the Y axis (spin axis) through its G"
-  double P_J3Z = 11.33;  // "lb ft s^2: moment of inertia of M3 (inner left rear wheel) about the Z axis through its G"
-  double P_J4X = 11.33;  // "lb ft s^2: moment of inertia of M4 (inner right rear wheel) about the X axis through its G"
-  double P_J4Y = 22.66;  // "lb ft s^2: moment of inertia of M4 (inner right rear wheel) about the Y axis (spin axis) through its G"
-  double P_J4Z = 11.33;  // "lb ft s^2: moment of inertia of M4 (inner right rear wheel) about the Z axis through its G"
-  double P_J5X = 375;  // "lb ft s^2: moment of inertia of M5 (chassis) about the X axis through its G (roll)"
-  double P_J5Y = 900;  // "lb ft s^2: moment of inertia of M5 (chassis) about the Y axis through its G (pitch)"
-  double P_J5Z = 1050;  // "lb ft s^2: moment of inertia of M5 (chassis) about the Z axis through its G (yaw)"
-  double P_J6X = 9;  // "lb ft s^2: moment of inertia of M6 (front axle assembly) about the X axis through its G"
-  double P_J6Y = 2;  // "lb ft s^2: moment of inertia of M6 (front axle assembly) about the Y axis through its G"
-  double P_J6Z = 10;  // "lb ft s^2: moment of inertia of M6 (front axle assembly) about the Z axis through its G"
-  double P_J7X = 11.33;  // "lb ft s^2: moment of inertia of M7 (outer left rear wheel) about the X axis through its G"
-  double P_J7Y = 22.66;  // "lb ft s^2: moment of inertia of M7 (outer left rear wheel) about the Y axis (spin axis) through its G"
-  double P_J7Z = 11.33;  // "lb ft s^2: moment of inertia of M7 (outer left rear wheel) about the Z axis through its G"
-  double P_J8X = 11.33;  // "lb ft s^2: moment of inertia of M8 (outer right rear wheel) about the X axis through its G"
-  double P_J8Y = 22.66;  // "lb ft s^2: moment of inertia of M8 (outer right rear wheel) about the Y axis (spin axis) through its G"
-  double P_J8Z = 11.33;  // "lb ft s^2: moment of inertia of M8 (outer right rear wheel) about the Z axis through its G"
-  double P_D13 = 0.25;  // "ft: lateral distance from the G of M1 inboard (+Y) to its hub on the front axle (lever arm of F17, F19 in eqs 12, 14)"
-  double P_D14 = 1.12;  // "ft: vertical distance from the G of M1 down to its tyre-ground contact point (rolling radius; eqs 12, 13, 79, 80)"
-  double P_D22 = 0.25;  // "ft: lateral distance from the G of M2 inboard (-Y) to its hub on the front axle (eqs 18, 20)"
-  double P_D24 = 1.12;  // "ft: vertical distance from the G of M2 down to its tyre-ground contact point (eqs 18, 19, 82, 83)"
-  double P_D31 = 0;  // "ft: lateral offset (+Y) of the tyre centre plane of M3 from its G (G assumed left of the wheel centre, Table I note; lever arm in eqs 24, 26 only, see C12; unused here)"
-  double P_D32 = 0.33;  // "ft: lateral distance from the G of M3 outboard (-Y) to the root of the outer left axle section (eqs 24, 26, 59, 63)"
-  double P_D33 = 0.33;  // "ft: lateral distance from the G of M3 inboard (+Y) to its hub on the inner left axle section (eqs 24, 26, 57, 61)"
-  double P_D34 = 2;  // "ft: vertical distance from the G of M3 down to its tyre-ground contact point (eqs 25, 85, 86)"
-  double P_D41 = 0;  // "ft: lateral offset (+Y) of the tyre centre plane of M4 from its G (lever arm in eqs 30, 32 only, see C12; unused here)"
-  double P_D42 = 0.33;  // "ft: lateral distance from the G of M4 inboard (-Y) to its hub on the inner right axle section (eqs 30, 32, 65, 69)"
-  double P_D43 = 0.33;  // "ft: lateral distance from the G of M4 outboard (+Y) to the root of the outer right axle section (eqs 30, 32, 67, 71)"
-  double P_D44 = 2;  // "ft: vertical distance from the G of M4 down to its tyre-ground contact point (eqs 31, 88, 89)"
-  double P_D51 = 3.67;  // "ft: longitudinal distance from the chassis G forward to the front axle pivot (eqs 10, 11, 37, 38)"
-  double P_D53 = 1.55;  // "ft: vertical distance from the chassis G down to the front axle pivot (eqs 9, 10, 36, 37)"
-  double P_D55 = 2.83;  // "ft: lateral distance from the chassis G to the right frame end, where the inner right axle section is clamped (eqs 36, 38, 65, 69)"
-  double P_D56 = 2.83;  // "ft: lateral distance from the chassis G to the left frame end, where the inner left axle section is clamped (eqs 36, 38, 57, 61)"
-  double P_D57 = 0.67;  // "ft: vertical distance from the chassis G down to the rear axle centre line (eqs 22, 36, 37, 61; Table V OCR reads 0.07, see C15)"
-  double P_D62 = 0;  // "ft: vertical distance from the front axle pivot down to the G of the front wheels M1, M2 (eqs 9, 10, 80; see C13: equals D63 + D64)"
-  double P_D63 = 0;  // "ft: vertical distance from the front axle pivot down to the G of the front axle assembly M6 (eqs 39, 40, 42, 43)"
-  double P_D99 = 2.21;  // "ft: lateral distance from the G of M6 (on the pivot line) to each front wheel hub (eqs 9, 11, 42, 44)"
-  double P_D71 = 0;  // "ft: lateral offset (+Y) of the tyre centre plane of M7 from its G (lever arm in eqs 48, 50 only, see C12; unused here)"
-  double P_D73 = 0.33;  // "ft: lateral distance from the G of M7 inboard (+Y) to its hub on the outer left axle section (eqs 48, 50, 59, 63)"
-  double P_D74 = 2;  // "ft: vertical distance from the G of M7 down to its tyre-ground contact point (eqs 48, 49, 91, 92)"
-  double P_D81 = 0;  // "ft: lateral offset (+Y) of the tyre centre plane of M8 from its G (lever arm in eqs 54, 56 only, see C12; unused here)"
-  double P_D82 = 0.33;  // "ft: lateral distance from the G of M8 inboard (-Y) to its hub on the outer right axle section (eqs 54, 56, 67, 71)"
-  double P_D84 = 2;  // "ft: vertical distance from the G of M8 down to its tyre-ground contact point (eqs 54, 55, 94, 95)"
-  double P_L37 = 1.5;  // "ft: length of the outer left rear axle section, from M3 to M7 (eqs 3, 59-64, 75)"
-  double P_L53 = 2;  // "ft: length of the inner left rear axle section, from the frame to M3 (eqs 5, 57, 58, 61, 62, 74)"
-  double P_L54 = 2;  // "ft: length of the inner right rear axle section, from the frame to M4 (eqs 6, 65, 66, 69, 70, 76)"
-  double P_L84 = 1.5;  // "ft: length of the outer right rear axle section, from M4 to M8 (eqs 7, 67, 68, 71, 72, 77)"
-  double P_XBAR = 2.33;  // "ft: X-bar: longitudinal distance of the chassis G forward of the rear axle centre line (origin) (eqs 22, 37, 38, 57)"
-  double P_YBAR = 0;  // "ft: Y-bar: lateral distance of the chassis G to the right of the tractor centre line, on which the front axle pivot and the drawbar hitch lie (eqs 9, 11, 36, 38, 111)"
-  double P_ZBAR = 2.67;  // "ft: Z-bar: height of the chassis G above the ground (Table I card 12; not used in the equations of motion)"
-  double P_DB1 = 2.5;  // "ft: longitudinal distance from the chassis G back to the drawbar hitch (eqs 37, 38, 111)"
-  double P_DB3 = 0.67;  // "ft: vertical distance from the chassis G down to the drawbar hitch (eqs 36, 37, 111)"
-  double P_K11 = 16000;  // "lb/ft: spring rate of the M1 (left front) tyre in the X direction"
-  double P_K12 = 10700;  // "lb/ft: spring rate of the M1 (left front) tyre in the Y direction"
-  double P_K13 = 22600;  // "lb/ft: spring rate of the M1 (left front) tyre in the Z direction"
-  double P_K21 = 16000;  // "lb/ft: spring rate of the M2 (right front) tyre in the X direction"
-  double P_K22 = 10700;  // "lb/ft: spring rate of the M2 (right front) tyre in the Y direction"
-  double P_K23 = 22600;  // "lb/ft: spring rate of the M2 (right front) tyre in the Z direction"
-  double P_K31 = 18000;  // "lb/ft: spring rate of the M3 (inner left rear) tyre in the X direction"
-  double P_K32 = 11900;  // "lb/ft: spring rate of the M3 (inner left rear) tyre in the Y direction"
-  double P_K33 = 20500;  // "lb/ft: spring rate of the M3 (inner left rear) tyre in the Z direction"
-  double P_K41 = 18000;  // "lb/ft: spring rate of the M4 (inner right rear) tyre in the X direction"
-  double P_K42 = 11900;  // "lb/ft: spring rate of the M4 (inner right rear) tyre in the Y direction"
-  double P_K43 = 20500;  // "lb/ft: spring rate of the M4 (inner right rear) tyre in the Z direction"
-  double P_K71 = 18000;  // "lb/ft: spring rate of the M7 (outer left rear) tyre in the X direction"
-  double P_K72 = 11900;  // "lb/ft: spring rate of the M7 (outer left rear) tyre in the Y direction"
-  double P_K73 = 20500;  // "lb/ft: spring rate of the M7 (outer left rear) tyre in the Z direction"
-  double P_K81 = 18000;  // "lb/ft: spring rate of the M8 (outer right rear) tyre in the X direction"
-  double P_K82 = 11900;  // "lb/ft: spring rate of the M8 (outer right rear) tyre in the Y direction"
-  double P_K83 = 20500;  // "lb/ft: spring rate of the M8 (outer right rear) tyre in the Z direction"
-  double P_C11 = 88;  // "lb s/ft: damping coefficient of the M1 (left front) tyre in the X direction"
-  double P_C12 = 25;  // "lb s/ft: damping coefficient of the M1 (left front) tyre in the Y direction"
-  double P_C13 = 186;  // "lb s/ft: damping coefficient of the M1 (left front) tyre in the Z direction"
-  double P_C21 = 88;  // "lb s/ft: damping coefficient of the M2 (right front) tyre in the X direction"
-  double P_C22 = 25;  // "lb s/ft: damping coefficient of the M2 (right front) tyre in the Y direction"
-  double P_C23 = 186;  // "lb s/ft: damping coefficient of the M2 (right front) tyre in the Z direction"
-  double P_C31 = 134;  // "lb s/ft: damping coefficient of the M3 (inner left rear) tyre in the X direction"
-  double P_C32 = 32;  // "lb s/ft: damping coefficient of the M3 (inner left rear) tyre in the Y direction"
-  double P_C33 = 248;  // "lb s/ft: damping coefficient of the M3 (inner left rear) tyre in the Z direction"
-  double P_C41 = 134;  // "lb s/ft: damping coefficient of the M4 (inner right rear) tyre in the X direction"
-  double P_C42 = 32;  // "lb s/ft: damping coefficient of the M4 (inner right rear) tyre in the Y direction"
-  double P_C43 = 248;  // "lb s/ft: damping coefficient of the M4 (inner right rear) tyre in the Z direction"
-  double P_C71 = 134;  // "lb s/ft: damping coefficient of the M7 (outer left rear) tyre in the X direction"
-  double P_C72 = 32;  // "lb s/ft: damping coefficient of the M7 (outer left rear) tyre in the Y direction"
-  double P_C73 = 248;  // "lb s/ft: damping coefficient of the M7 (outer left rear) tyre in the Z direction"
-  double P_C81 = 134;  // "lb s/ft: damping coefficient of the M8 (outer right rear) tyre in the X direction"
-  double P_C82 = 32;  // "lb s/ft: damping coefficient of the M8 (outer right rear) tyre in the Y direction"
-  double P_C83 = 248;  // "lb s/ft: damping coefficient of the M8 (outer right rear) tyre in the Z direction"
-  double P_EI = 1330000;  // "lb ft^2: bending stiffness of the rear axle: modulus of elasticity in tension times the cross-sectional moment of inertia (Table V: 1.33 x 10^6)"
-  double P_JG = 1060000;  // "lb ft^2/rad: torsional stiffness of the rear axle: cross-sectional polar moment of inertia times the modulus of elasticity in shear (Table V: 1.06 x 10^6)"
-  double P_E_axle = 4320000000;  // "lb/ft^2: ASSUMED modulus of elasticity of the rear axle steel (30e6 psi), for the axle stresses only"
-  double P_wall_ratio = 0.1;  // "1: ASSUMED wall thickness of the rear axle tube over its outer diameter, for the axle stresses only"
+  double M1 = 1.83;  // "lb s^2/ft: mass of the left front wheel and tire"
+  double M2 = 1.83;  // "lb s^2/ft: mass of the right front wheel and tire"
+  double M3 = 11.33;  // "lb s^2/ft: mass of the inner left rear wheel and tire"
+  double M4 = 11.33;  // "lb s^2/ft: mass of the inner right rear wheel and tire"
+  double M5 = 128;  // "lb s^2/ft: mass of the main chassis"
+  double M6 = 5.1;  // "lb s^2/ft: mass of the front axle assembly"
+  double M7 = 11.33;  // "lb s^2/ft: mass of the outer left rear wheel and tire"
+  double M8 = 11.33;  // "lb s^2/ft: mass of the outer right rear wheel and tire"
+  double J1X = 0.57;  // "lb ft s^2: moment of inertia of M1 (left front wheel) about the X axis through its G"
+  double J1Y = 1.14;  // "lb ft s^2: moment of inertia of M1 (left front wheel) about the Y axis (spin axis) through its G"
+  double J1Z = 0.57;  // "lb ft s^2: moment of inertia of M1 (left front wheel) about the Z axis through its G"
+  double J2X = 0.57;  // "lb ft s^2: moment of inertia of M2 (right front wheel) about the X axis through its G"
+  double J2Y = 1.14;  // "lb ft s^2: moment of inertia of M2 (right front wheel) about the Y axis (spin axis) through its G"
+  double J2Z = 0.57;  // "lb ft s^2: moment of inertia of M2 (right front wheel) about the Z axis through its G"
+  double J3X = 11.33;  // "lb ft s^2: moment of inertia of M3 (inner left rear wheel) about the X axis through its G"
+  double J3Y = 22.66;  // "lb ft s^2: moment of inertia of M3 (inner left rear wheel) about the Y axis (spin axis) through its G"
+  double J3Z = 11.33;  // "lb ft s^2: moment of inertia of M3 (inner left rear wheel) about the Z axis through its G"
+  double J4X = 11.33;  // "lb ft s^2: moment of inertia of M4 (inner right rear wheel) about the X axis through its G"
+  double J4Y = 22.66;  // "lb ft s^2: moment of inertia of M4 (inner right rear wheel) about the Y axis (spin axis) through its G"
+  double J4Z = 11.33;  // "lb ft s^2: moment of inertia of M4 (inner right rear wheel) about the Z axis through its G"
+  double J5X = 375;  // "lb ft s^2: moment of inertia of M5 (chassis) about the X axis through its G (roll)"
+  double J5Y = 900;  // "lb ft s^2: moment of inertia of M5 (chassis) about the Y axis through its G (pitch)"
+  double J5Z = 1050;  // "lb ft s^2: moment of inertia of M5 (chassis) about the Z axis through its G (yaw)"
+  double J6X = 9;  // "lb ft s^2: moment of inertia of M6 (front axle assembly) about the X axis through its G"
+  double J6Y = 2;  // "lb ft s^2: moment of inertia of M6 (front axle assembly) about the Y axis through its G"
+  double J6Z = 10;  // "lb ft s^2: moment of inertia of M6 (front axle assembly) about the Z axis through its G"
+  double J7X = 11.33;  // "lb ft s^2: moment of inertia of M7 (outer left rear wheel) about the X axis through its G"
+  double J7Y = 22.66;  // "lb ft s^2: moment of inertia of M7 (outer left rear wheel) about the Y axis (spin axis) through its G"
+  double J7Z = 11.33;  // "lb ft s^2: moment of inertia of M7 (outer left rear wheel) about the Z axis through its G"
+  double J8X = 11.33;  // "lb ft s^2: moment of inertia of M8 (outer right rear wheel) about the X axis through its G"
+  double J8Y = 22.66;  // "lb ft s^2: moment of inertia of M8 (outer right rear wheel) about the Y axis (spin axis) through its G"
+  double J8Z = 11.33;  // "lb ft s^2: moment of inertia of M8 (outer right rear wheel) about the Z axis through its G"
+  double D13 = 0.25;  // "ft: lateral distance from the G of M1 inboard (+Y) to its hub on the front axle (lever arm of F17, F19 in eqs 12, 14)"
+  double D14 = 1.12;  // "ft: vertical distance from the G of M1 down to its tyre-ground contact point (rolling radius; eqs 12, 13, 79, 80)"
+  double D22 = 0.25;  // "ft: lateral distance from the G of M2 inboard (-Y) to its hub on the front axle (eqs 18, 20)"
+  double D24 = 1.12;  // "ft: vertical distance from the G of M2 down to its tyre-ground contact point (eqs 18, 19, 82, 83)"
+  double D31 = 0;  // "ft: lateral offset (+Y) of the tyre centre plane of M3 from its G (G assumed left of the wheel centre, Table I note; lever arm in eqs 24, 26 only, see C12; unused here)"
+  double D32 = 0.33;  // "ft: lateral distance from the G of M3 outboard (-Y) to the root of the outer left axle section (eqs 24, 26, 59, 63)"
+  double D33 = 0.33;  // "ft: lateral distance from the G of M3 inboard (+Y) to its hub on the inner left axle section (eqs 24, 26, 57, 61)"
+  double D34 = 2;  // "ft: vertical distance from the G of M3 down to its tyre-ground contact point (eqs 25, 85, 86)"
+  double D41 = 0;  // "ft: lateral offset (+Y) of the tyre centre plane of M4 from its G (lever arm in eqs 30, 32 only, see C12; unused here)"
+  double D42 = 0.33;  // "ft: lateral distance from the G of M4 inboard (-Y) to its hub on the inner right axle section (eqs 30, 32, 65, 69)"
+  double D43 = 0.33;  // "ft: lateral distance from the G of M4 outboard (+Y) to the root of the outer right axle section (eqs 30, 32, 67, 71)"
+  double D44 = 2;  // "ft: vertical distance from the G of M4 down to its tyre-ground contact point (eqs 31, 88, 89)"
+  double D51 = 3.67;  // "ft: longitudinal distance from the chassis G forward to the front axle pivot (eqs 10, 11, 37, 38)"
+  double D53 = 1.55;  // "ft: vertical distance from the chassis G down to the front axle pivot (eqs 9, 10, 36, 37)"
+  double D55 = 2.83;  // "ft: lateral distance from the chassis G to the right frame end, where the inner right axle section is clamped (eqs 36, 38, 65, 69)"
+  double D56 = 2.83;  // "ft: lateral distance from the chassis G to the left frame end, where the inner left axle section is clamped (eqs 36, 38, 57, 61)"
+  double D57 = 0.67;  // "ft: vertical distance from the chassis G down to the rear axle centre line (eqs 22, 36, 37, 61; Table V OCR reads 0.07, see C15)"
+  double D62 = 0;  // "ft: vertical distance from the front axle pivot down to the G of the front wheels M1, M2 (eqs 9, 10, 80; see C13: equals D63 + D64)"
+  double D63 = 0;  // "ft: vertical distance from the front axle pivot down to the G of the front axle assembly M6 (eqs 39, 40, 42, 43)"
+  double D99 = 2.21;  // "ft: lateral distance from the G of M6 (on the pivot line) to each front wheel hub (eqs 9, 11, 42, 44)"
+  double D71 = 0;  // "ft: lateral offset (+Y) of the tyre centre plane of M7 from its G (lever arm in eqs 48, 50 only, see C12; unused here)"
+  double D73 = 0.33;  // "ft: lateral distance from the G of M7 inboard (+Y) to its hub on the outer left axle section (eqs 48, 50, 59, 63)"
+  double D74 = 2;  // "ft: vertical distance from the G of M7 down to its tyre-ground contact point (eqs 48, 49, 91, 92)"
+  double D81 = 0;  // "ft: lateral offset (+Y) of the tyre centre plane of M8 from its G (lever arm in eqs 54, 56 only, see C12; unused here)"
+  double D82 = 0.33;  // "ft: lateral distance from the G of M8 inboard (-Y) to its hub on the outer right axle section (eqs 54, 56, 67, 71)"
+  double D84 = 2;  // "ft: vertical distance from the G of M8 down to its tyre-ground contact point (eqs 54, 55, 94, 95)"
+  double L37 = 1.5;  // "ft: length of the outer left rear axle section, from M3 to M7 (eqs 3, 59-64, 75)"
+  double L53 = 2;  // "ft: length of the inner left rear axle section, from the frame to M3 (eqs 5, 57, 58, 61, 62, 74)"
+  double L54 = 2;  // "ft: length of the inner right rear axle section, from the frame to M4 (eqs 6, 65, 66, 69, 70, 76)"
+  double L84 = 1.5;  // "ft: length of the outer right rear axle section, from M4 to M8 (eqs 7, 67, 68, 71, 72, 77)"
+  double XBAR = 2.33;  // "ft: X-bar: longitudinal distance of the chassis G forward of the rear axle centre line (origin) (eqs 22, 37, 38, 57)"
+  double YBAR = 0;  // "ft: Y-bar: lateral distance of the chassis G to the right of the tractor centre line, on which the front axle pivot and the drawbar hitch lie (eqs 9, 11, 36, 38, 111)"
+  double ZBAR = 2.67;  // "ft: Z-bar: height of the chassis G above the ground (Table I card 12; not used in the equations of motion)"
+  double DB1 = 2.5;  // "ft: longitudinal distance from the chassis G back to the drawbar hitch (eqs 37, 38, 111)"
+  double DB3 = 0.67;  // "ft: vertical distance from the chassis G down to the drawbar hitch (eqs 36, 37, 111)"
+  double K11 = 16000;  // "lb/ft: spring rate of the M1 (left front) tyre in the X direction"
+  double K12 = 10700;  // "lb/ft: spring rate of the M1 (left front) tyre in the Y direction"
+  double K13 = 22600;  // "lb/ft: spring rate of the M1 (left front) tyre in the Z direction"
+  double K21 = 16000;  // "lb/ft: spring rate of the M2 (right front) tyre in the X direction"
+  double K22 = 10700;  // "lb/ft: spring rate of the M2 (right front) tyre in the Y direction"
+  double K23 = 22600;  // "lb/ft: spring rate of the M2 (right front) tyre in the Z direction"
+  double K31 = 18000;  // "lb/ft: spring rate of the M3 (inner left rear) tyre in the X direction"
+  double K32 = 11900;  // "lb/ft: spring rate of the M3 (inner left rear) tyre in the Y direction"
+  double K33 = 20500;  // "lb/ft: spring rate of the M3 (inner left rear) tyre in the Z direction"
+  double K41 = 18000;  // "lb/ft: spring rate of the M4 (inner right rear) tyre in the X direction"
+  double K42 = 11900;  // "lb/ft: spring rate of the M4 (inner right rear) tyre in the Y direction"
+  double K43 = 20500;  // "lb/ft: spring rate of the M4 (inner right rear) tyre in the Z direction"
+  double K71 = 18000;  // "lb/ft: spring rate of the M7 (outer left rear) tyre in the X direction"
+  double K72 = 11900;  // "lb/ft: spring rate of the M7 (outer left rear) tyre in the Y direction"
+  double K73 = 20500;  // "lb/ft: spring rate of the M7 (outer left rear) tyre in the Z direction"
+  double K81 = 18000;  // "lb/ft: spring rate of the M8 (outer right rear) tyre in the X direction"
+  double K82 = 11900;  // "lb/ft: spring rate of the M8 (outer right rear) tyre in the Y direction"
+  double K83 = 20500;  // "lb/ft: spring rate of the M8 (outer right rear) tyre in the Z direction"
+  double C11 = 88;  // "lb s/ft: damping coefficient of the M1 (left front) tyre in the X direction"
+  double C12 = 25;  // "lb s/ft: damping coefficient of the M1 (left front) tyre in the Y direction"
+  double C13 = 186;  // "lb s/ft: damping coefficient of the M1 (left front) tyre in the Z direction"
+  double C21 = 88;  // "lb s/ft: damping coefficient of the M2 (right front) tyre in the X direction"
+  double C22 = 25;  // "lb s/ft: damping coefficient of the M2 (right front) tyre in the Y direction"
+  double C23 = 186;  // "lb s/ft: damping coefficient of the M2 (right front) tyre in the Z direction"
+  double C31 = 134;  // "lb s/ft: damping coefficient of the M3 (inner left rear) tyre in the X direction"
+  double C32 = 32;  // "lb s/ft: damping coefficient of the M3 (inner left rear) tyre in the Y direction"
+  double C33 = 248;  // "lb s/ft: damping coefficient of the M3 (inner left rear) tyre in the Z direction"
+  double C41 = 134;  // "lb s/ft: damping coefficient of the M4 (inner right rear) tyre in the X direction"
+  double C42 = 32;  // "lb s/ft: damping coefficient of the M4 (inner right rear) tyre in the Y direction"
+  double C43 = 248;  // "lb s/ft: damping coefficient of the M4 (inner right rear) tyre in the Z direction"
+  double C71 = 134;  // "lb s/ft: damping coefficient of the M7 (outer left rear) tyre in the X direction"
+  double C72 = 32;  // "lb s/ft: damping coefficient of the M7 (outer left rear) tyre in the Y direction"
+  double C73 = 248;  // "lb s/ft: damping coefficient of the M7 (outer left rear) tyre in the Z direction"
+  double C81 = 134;  // "lb s/ft: damping coefficient of the M8 (outer right rear) tyre in the X direction"
+  double C82 = 32;  // "lb s/ft: damping coefficient of the M8 (outer right rear) tyre in the Y direction"
+  double C83 = 248;  // "lb s/ft: damping coefficient of the M8 (outer right rear) tyre in the Z direction"
+  double EI = 1330000;  // "lb ft^2: bending stiffness of the rear axle: modulus of elasticity in tension times the cross-sectional moment of inertia (Table V: 1.33 x 10^6)"
+  double JG = 1060000;  // "lb ft^2/rad: torsional stiffness of the rear axle: cross-sectional polar moment of inertia times the modulus of elasticity in shear (Table V: 1.06 x 10^6)"
+  double E_axle = 4320000000;  // "lb/ft^2: ASSUMED modulus of elasticity of the rear axle steel (30e6 psi), for the axle stresses only"
+  double wall_ratio = 0.1;  // "1: ASSUMED wall thickness of the rear axle tube over its outer diameter, for the axle stresses only"
 };
 
-class System final : public eomc::rt::GeneratedModel {
+class System final : public eomc::rt::EmittedLinearModel {
  public:
   static constexpr int kCoordinates = 29, kStates = 58, kRoadInputs = 18, kLoads = 3, kInputs = 39, kOutputs = 81;
   static constexpr std::array<const char*, 29> kCoordinateNames = {"x1", "x2", "x3", "x4", "x5", "x6", "x7", "x8", "x9", "x10", "x11", "x12", "x13", "x14", "x15", "x16", "x17", "x18", "x19", "x20", "x21", "x22", "x23", "x24", "x25", "x26", "x27", "x28", "x29"};
   static constexpr std::array<const char*, 39> kInputNames = {"y11", "y12", "y13", "y21", "y22", "y23", "y31", "y32", "y33", "y41", "y42", "y43", "y71", "y72", "y73", "y81", "y82", "y83", "y11_dot", "y12_dot", "y13_dot", "y21_dot", "y22_dot", "y23_dot", "y31_dot", "y32_dot", "y33_dot", "y41_dot", "y42_dot", "y43_dot", "y71_dot", "y72_dot", "y73_dot", "y81_dot", "y82_dot", "y83_dot", "FDB1", "FDB2", "FDB3"};
   static constexpr std::array<const char*, 81> kOutputNames = {"K11", "K12", "K13", "K21", "K22", "K23", "K31", "K32", "K33", "K41", "K42", "K43", "K71", "K72", "K73", "K81", "K82", "K83", "axle_left_inner.tip.FX", "axle_left_inner.tip.FY", "axle_left_inner.tip.FZ", "axle_left_inner.tip.MX", "axle_left_inner.tip.MY", "axle_left_inner.tip.MZ", "axle_left_inner.root.FX", "axle_left_inner.root.FY", "axle_left_inner.root.FZ", "axle_left_inner.root.MX", "axle_left_inner.root.MY", "axle_left_inner.root.MZ", "axle_left_outer.tip.FX", "axle_left_outer.tip.FY", "axle_left_outer.tip.FZ", "axle_left_outer.tip.MX", "axle_left_outer.tip.MY", "axle_left_outer.tip.MZ", "axle_left_outer.root.FX", "axle_left_outer.root.FY", "axle_left_outer.root.FZ", "axle_left_outer.root.MX", "axle_left_outer.root.MY", "axle_left_outer.root.MZ", "axle_right_inner.tip.FX", "axle_right_inner.tip.FY", "axle_right_inner.tip.FZ", "axle_right_inner.tip.MX", "axle_right_inner.tip.MY", "axle_right_inner.tip.MZ", "axle_right_inner.root.FX", "axle_right_inner.root.FY", "axle_right_inner.root.FZ", "axle_right_inner.root.MX", "axle_right_inner.root.MY", "axle_right_inner.root.MZ", "axle_right_outer.tip.FX", "axle_right_outer.tip.FY", "axle_right_outer.tip.FZ", "axle_right_outer.tip.MX", "axle_right_outer.tip.MY", "axle_right_outer.tip.MZ", "axle_right_outer.root.FX", "axle_right_outer.root.FY", "axle_right_outer.root.FZ", "axle_right_outer.root.MX", "axle_right_outer.root.MY", "axle_right_outer.root.MZ", "left_front_bearing.FX", "left_front_bearing.FY", "left_front_bearing.FZ", "left_front_bearing.MX", "left_front_bearing.MZ", "right_front_bearing.FX", "right_front_bearing.FY", "right_front_bearing.FZ", "right_front_bearing.MX", "right_front_bearing.MZ", "front_axle_pivot.FX", "front_axle_pivot.FY", "front_axle_pivot.FZ", "front_axle_pivot.MY", "front_axle_pivot.MZ"};
+  // Outputs that are identically zero at every parameter value (reactions no force excites, such
+  // as the implicit guide of a direction the model never moves in): kept, so that the indices
+  // are the derivation's, and listed here.
+  static constexpr std::array<int, 0> kZeroOutputs = {};
 
   explicit System(const Params& p = Params{});
   // Recomputes the constant matrices after a change of params().
@@ -144,15 +337,12 @@ class System final : public eomc::rt::GeneratedModel {
   const char* output_name(int i) const override { return kOutputNames[static_cast<size_t>(i)]; }
   int rhs(double t, const double* x, const double* u, double* dx) const override;
   void outputs(const double* x, const double* u, double* out) const override;
-  const Eigen::MatrixXd& A() const override { return A_; }
-  const Eigen::MatrixXd& B() const override { return B_; }
   bool set_parameter(std::string_view name, double value) override;
 
  private:
   Params params_;
   std::array<double, 666> g_{};  // structural nonzeros of G (q'' = G [x; u]) in rhs()'s lane order
   std::array<double, 1611> z_{};  // structural nonzeros of the output matrix
-  Eigen::MatrixXd A_, B_;
 };
 
 }  // namespace eomc::generated::tractor

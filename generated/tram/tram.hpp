@@ -5,53 +5,132 @@
 #include <array>
 #include <string_view>
 
-#include <Eigen/Dense>
-
-#include "eomc/generated_model.hpp"
+#include "eomc/emitted_linear_model.hpp"
 
 namespace eomc::generated::tram {
 
-// Every plain parameter with the model's default; derived ones follow from these in the setup.
+// Indices into x, u and the outputs by name: state::x1, input::y11, output::K11. A name that is a
+// C++ keyword or a standard macro has a trailing '_', other characters than letters, digits and
+// '_' (an output's dots) are '_' (docs/cpp-api.md, "Names").
+namespace state {
+inline constexpr int x_P = 0;
+inline constexpr int y_P = 1;
+inline constexpr int z_P = 2;
+inline constexpr int phix_P = 3;
+inline constexpr int phiy_P = 4;
+inline constexpr int phiz_P = 5;
+inline constexpr int phiy_L = 6;
+inline constexpr int y_B = 7;
+inline constexpr int z_B = 8;
+inline constexpr int phix_B = 9;
+inline constexpr int phiy_B = 10;
+inline constexpr int x_1 = 11;
+inline constexpr int y_1 = 12;
+inline constexpr int z_1 = 13;
+inline constexpr int phix_1 = 14;
+inline constexpr int phiy_1 = 15;
+inline constexpr int phiz_1 = 16;
+inline constexpr int x_2 = 17;
+inline constexpr int y_2 = 18;
+inline constexpr int z_2 = 19;
+inline constexpr int phix_2 = 20;
+inline constexpr int phiy_2 = 21;
+inline constexpr int phiz_2 = 22;
+inline constexpr int x_P_dot = 23;
+inline constexpr int y_P_dot = 24;
+inline constexpr int z_P_dot = 25;
+inline constexpr int phix_P_dot = 26;
+inline constexpr int phiy_P_dot = 27;
+inline constexpr int phiz_P_dot = 28;
+inline constexpr int phiy_L_dot = 29;
+inline constexpr int y_B_dot = 30;
+inline constexpr int z_B_dot = 31;
+inline constexpr int phix_B_dot = 32;
+inline constexpr int phiy_B_dot = 33;
+inline constexpr int x_1_dot = 34;
+inline constexpr int y_1_dot = 35;
+inline constexpr int z_1_dot = 36;
+inline constexpr int phix_1_dot = 37;
+inline constexpr int phiy_1_dot = 38;
+inline constexpr int phiz_1_dot = 39;
+inline constexpr int x_2_dot = 40;
+inline constexpr int y_2_dot = 41;
+inline constexpr int z_2_dot = 42;
+inline constexpr int phix_2_dot = 43;
+inline constexpr int phiy_2_dot = 44;
+inline constexpr int phiz_2_dot = 45;
+}  // namespace state
+
+namespace input {
+inline constexpr int Fx11P = 0;
+inline constexpr int Fy11P = 1;
+inline constexpr int Fz11P = 2;
+inline constexpr int Fx11L = 3;
+inline constexpr int Fy11L = 4;
+inline constexpr int Fz11L = 5;
+inline constexpr int Fx12P = 6;
+inline constexpr int Fy12P = 7;
+inline constexpr int Fz12P = 8;
+inline constexpr int Fx12L = 9;
+inline constexpr int Fy12L = 10;
+inline constexpr int Fz12L = 11;
+inline constexpr int FxB = 12;
+inline constexpr int FyB = 13;
+inline constexpr int FzB = 14;
+inline constexpr int MxB = 15;
+inline constexpr int MyB = 16;
+inline constexpr int MzB = 17;
+}  // namespace input
+
+namespace output {
+}  // namespace output
+
+// Every plain parameter, named as in the model, with the model's default; derived ones follow
+// from these in the setup.
 struct Params {
-  double P_S = 0.75;  // "m: half the distance between the wheel-rail contact points (assumed)"
-  double P_r = 0.327;  // "m: wheel radius (assumed)"
-  double P_p = 0.95;  // "m: half the wheelbase (bogie centre to each axle) (assumed)"
-  double P_d = 1.9;  // "m: lateral distance of the side beams (assumed)"
-  double P_k = 1.3;  // "m: longitudinal distance of the joints A and B (assumed)"
-  double P_H = 0.12;  // "m: frame-CoG to axle height (axle below) (assumed)"
-  double P_h = 0.05;  // "m: joint height above the frame-half CoG (assumed)"
-  double P_a = 0.3;  // "m: frame-half CoG to bolster CoG height (bolster above) (assumed)"
-  double P_a1 = 0.1;  // "m: secondary spring seat height above the frame-half CoG (assumed)"
-  double P_m_side = 420;  // "kg: side beam of a frame half (assumed)"
-  double P_L_side = 2.5;  // "m: side beam length (assumed)"
-  double P_m_cross = 230;  // "kg: cross beam of a frame half (assumed)"
-  double P_rho_b = 0.1;  // "m: section radius of gyration of the frame beams (assumed)"
-  double P_m_B = 400;  // "kg: bolster mass (assumed)"
-  double P_J_xB = 170;  // "kg m^2: bolster inertia about x (assumed)"
-  double P_J_yB = 25;  // "kg m^2: bolster inertia about y (assumed)"
-  double P_J_zB = 175;  // "kg m^2: bolster inertia about z (assumed)"
-  double P_m_1 = 800;  // "kg: wheelset 1 mass (assumed)"
-  double P_J_x1 = 350;  // "kg m^2: wheelset 1 inertia about x (assumed)"
-  double P_J_y1 = 40;  // "kg m^2: wheelset 1 inertia about y (spin) (assumed)"
-  double P_J_z1 = 350;  // "kg m^2: wheelset 1 inertia about z (assumed)"
-  double P_kx1 = 6000000;  // "N/m: primary spring along x, per axlebox (assumed)"
-  double P_ky1 = 3000000;  // "N/m: primary spring along y, per axlebox (assumed)"
-  double P_kz1 = 1000000;  // "N/m: primary spring along z, per axlebox (assumed)"
-  double P_ky2 = 150000;  // "N/m: secondary spring along y, per side (assumed)"
-  double P_kz2 = 500000;  // "N/m: secondary spring along z, per side (assumed)"
-  double P_cy2 = 5000;  // "N s/m: secondary damper along y, per side (assumed: the paper has no D) (assumed)"
-  double P_cz2 = 8000;  // "N s/m: secondary damper along z, per side (assumed: the paper has no D) (assumed)"
-  double P_kphix = 200000;  // "N m/rad: joint torsion about x, per joint (assumed)"
-  double P_kphiy = 200000;  // "N m/rad: joint torsion about y, per joint (assumed)"
-  double P_kphiz = 10000000;  // "N m/rad: joint torsion about z, per joint (assumed)"
+  double S = 0.75;  // "m: half the distance between the wheel-rail contact points (assumed)"
+  double r = 0.327;  // "m: wheel radius (assumed)"
+  double p = 0.95;  // "m: half the wheelbase (bogie centre to each axle) (assumed)"
+  double d = 1.9;  // "m: lateral distance of the side beams (assumed)"
+  double k = 1.3;  // "m: longitudinal distance of the joints A and B (assumed)"
+  double H = 0.12;  // "m: frame-CoG to axle height (axle below) (assumed)"
+  double h = 0.05;  // "m: joint height above the frame-half CoG (assumed)"
+  double a = 0.3;  // "m: frame-half CoG to bolster CoG height (bolster above) (assumed)"
+  double a1 = 0.1;  // "m: secondary spring seat height above the frame-half CoG (assumed)"
+  double m_side = 420;  // "kg: side beam of a frame half (assumed)"
+  double L_side = 2.5;  // "m: side beam length (assumed)"
+  double m_cross = 230;  // "kg: cross beam of a frame half (assumed)"
+  double rho_b = 0.1;  // "m: section radius of gyration of the frame beams (assumed)"
+  double m_B = 400;  // "kg: bolster mass (assumed)"
+  double J_xB = 170;  // "kg m^2: bolster inertia about x (assumed)"
+  double J_yB = 25;  // "kg m^2: bolster inertia about y (assumed)"
+  double J_zB = 175;  // "kg m^2: bolster inertia about z (assumed)"
+  double m_1 = 800;  // "kg: wheelset 1 mass (assumed)"
+  double J_x1 = 350;  // "kg m^2: wheelset 1 inertia about x (assumed)"
+  double J_y1 = 40;  // "kg m^2: wheelset 1 inertia about y (spin) (assumed)"
+  double J_z1 = 350;  // "kg m^2: wheelset 1 inertia about z (assumed)"
+  double kx1 = 6000000;  // "N/m: primary spring along x, per axlebox (assumed)"
+  double ky1 = 3000000;  // "N/m: primary spring along y, per axlebox (assumed)"
+  double kz1 = 1000000;  // "N/m: primary spring along z, per axlebox (assumed)"
+  double ky2 = 150000;  // "N/m: secondary spring along y, per side (assumed)"
+  double kz2 = 500000;  // "N/m: secondary spring along z, per side (assumed)"
+  double cy2 = 5000;  // "N s/m: secondary damper along y, per side (assumed: the paper has no D) (assumed)"
+  double cz2 = 8000;  // "N s/m: secondary damper along z, per side (assumed: the paper has no D) (assumed)"
+  double kphix = 200000;  // "N m/rad: joint torsion about x, per joint (assumed)"
+  double kphiy = 200000;  // "N m/rad: joint torsion about y, per joint (assumed)"
+  double kphiz = 10000000;  // "N m/rad: joint torsion about z, per joint (assumed)"
 };
 
-class System final : public eomc::rt::GeneratedModel {
+class System final : public eomc::rt::EmittedLinearModel {
  public:
   static constexpr int kCoordinates = 23, kStates = 46, kRoadInputs = 0, kLoads = 18, kInputs = 18, kOutputs = 0;
   static constexpr std::array<const char*, 23> kCoordinateNames = {"x_P", "y_P", "z_P", "phix_P", "phiy_P", "phiz_P", "phiy_L", "y_B", "z_B", "phix_B", "phiy_B", "x_1", "y_1", "z_1", "phix_1", "phiy_1", "phiz_1", "x_2", "y_2", "z_2", "phix_2", "phiy_2", "phiz_2"};
   static constexpr std::array<const char*, 18> kInputNames = {"Fx11P", "Fy11P", "Fz11P", "Fx11L", "Fy11L", "Fz11L", "Fx12P", "Fy12P", "Fz12P", "Fx12L", "Fy12L", "Fz12L", "FxB", "FyB", "FzB", "MxB", "MyB", "MzB"};
   static constexpr std::array<const char*, 0> kOutputNames = {};
+  // Outputs that are identically zero at every parameter value (reactions no force excites, such
+  // as the implicit guide of a direction the model never moves in): kept, so that the indices
+  // are the derivation's, and listed here.
+  static constexpr std::array<int, 0> kZeroOutputs = {};
 
   explicit System(const Params& p = Params{});
   // Recomputes the constant matrices after a change of params().
@@ -68,15 +147,12 @@ class System final : public eomc::rt::GeneratedModel {
   const char* output_name(int i) const override { return kOutputNames[static_cast<size_t>(i)]; }
   int rhs(double t, const double* x, const double* u, double* dx) const override;
   void outputs(const double* x, const double* u, double* out) const override;
-  const Eigen::MatrixXd& A() const override { return A_; }
-  const Eigen::MatrixXd& B() const override { return B_; }
   bool set_parameter(std::string_view name, double value) override;
 
  private:
   Params params_;
   std::array<double, 298> g_{};  // structural nonzeros of G (q'' = G [x; u]) in rhs()'s lane order
   std::array<double, 1> z_{};  // structural nonzeros of the output matrix
-  Eigen::MatrixXd A_, B_;
 };
 
 }  // namespace eomc::generated::tram

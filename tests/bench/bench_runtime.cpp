@@ -205,7 +205,7 @@ void BM_CompileEmittedSolver(benchmark::State& state) {
   for (auto _ : state)
     if (std::system(cmd.c_str()) != 0) state.SkipWithError("compile failed");
 }
-BENCHMARK(BM_CompileEmittedSolver)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CompileEmittedSolver)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);  // the compiler is a child: wall time
 
 }  // namespace
 

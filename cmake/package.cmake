@@ -20,10 +20,10 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/eomcConfig.cmake ${CMAKE_CURRENT_BINAR
 # The .deb, in three packages: eomc (the command, the runtime library and headers, the CMake
 # package; every binary stripped), eomc-dbgsym (the command's debug information, split off by
 # CPack under /usr/lib/debug/.build-id) and eomc-dbg (the runtime library with its debug
-# information under /usr/lib/debug/usr/lib, which eomcConfig.cmake uses for Debug builds).
+# information as /usr/lib/debug/lib/libeomc_runtime.a, which eomcConfig.cmake uses for Debug builds).
 # Depends of eomc are the shared libraries its binaries link, as dpkg-shlibdeps finds them
-# (libginac11, libcln6, libfmt9, libtomlplusplus3, libsundials-cvode6 and its N_Vector and
-# matrix libraries for nonlinear runs, libopenmpi3 when built with MPI for studies over ranks,
+# (libginac11, libcln6, libfmt9, libtomlplusplus3, libsundials-cvode6 for nonlinear runs,
+# libopenmpi3 when built with MPI for studies over ranks,
 # libstdc++6, libgcc-s1, libc6), and the -dev packages a consumer's build needs for
 # eomc::runtime's public dependencies and the generated code (Eigen, fmt, SUNDIALS) and a
 # compiler for `eomc simulate --compile`. tests/deb_package.sh checks that list against the

@@ -28,17 +28,19 @@ for p in libginac11 libcln6 libfmt9 libeigen3-dev libfmt-dev libsundials-dev; do
 done
 dpkg-deb -x "$deb" "$tmp/root"
 
-# Stripped: no ELF file of the package, and no member of its static library, has debug sections.
+# Stripped: no ELF file of the package, and no member of its static library, has debug sections
+# (grep -c reads all of readelf's output: grep -q would end the pipe early, a failure under pipefail).
+debug_sections() { readelf -S --wide "$1" 2>/dev/null | grep -c '\.debug_info' || true; }
 while IFS= read -r f; do
-  if readelf -S --wide "$f" 2>/dev/null | grep -q '\.debug_info'; then echo "FAIL: ${f#"$tmp/root"} has debug information" >&2; exit 1; fi
+  if [ "$(debug_sections "$f")" != 0 ]; then echo "FAIL: ${f#"$tmp/root"} has debug information" >&2; exit 1; fi
 done < <(find "$tmp/root" -type f \( -name '*.a' -o -name '*.so' -o -perm -u+x \))
 # ... which the debug packages keep: the command's by build id, the library as built.
 ddeb=$(ls "$tmp"/eomc-dbgsym_"$version"_*.ddeb) || { echo "FAIL: no eomc-dbgsym package" >&2; exit 1; }
 id=$(readelf -n "$tmp/root/usr/bin/eomc" | sed -n 's/.*Build ID: \(..\)\(.*\)/\1\/\2/p')
-dpkg-deb -c "$ddeb" | grep -q "/usr/lib/debug/.build-id/$id.debug" || { echo "FAIL: eomc-dbgsym lacks the command's debug file $id" >&2; exit 1; }
+dpkg-deb -c "$ddeb" | grep -c "/usr/lib/debug/.build-id/$id.debug" >/dev/null || { echo "FAIL: eomc-dbgsym lacks the command's debug file $id" >&2; exit 1; }
 dbg=$(ls "$tmp"/eomc-dbg_"$version"_*.deb) || { echo "FAIL: no eomc-dbg package" >&2; exit 1; }
 dpkg-deb -x "$dbg" "$tmp/dbg"
-readelf -S --wide "$tmp/dbg/usr/lib/debug/usr/lib/libeomc_runtime.a" | grep -q '\.debug_info' ||
+[ "$(debug_sections "$tmp/dbg/usr/lib/debug/lib/libeomc_runtime.a")" != 0 ] ||
   { echo "FAIL: eomc-dbg's runtime library has no debug information" >&2; exit 1; }
 echo "debug information apart: $(basename "$ddeb") ($id), $(basename "$dbg")"
 
@@ -57,7 +59,8 @@ owner() {
 linked=$(find "$tmp/root" -type f \( -name '*.so' -o -perm -u+x \) | while IFS= read -r f; do
     file -b "$f" | grep -q '^ELF' || continue
     for lib in $(objdump -p "$f" | awk '$1 == "NEEDED" {print $2}'); do
-      owner "$(ldd "$f" | awk -v l="$lib" '$1 == l {print $3}')"
+      # "lib => path", or the loader as "path (address)"
+      owner "$(ldd "$f" | awk -v l="$lib" '$1 == l {print $3; exit} substr($1, length($1) - length(l)) == "/" l {print $1; exit}')"
     done
   done | sort -u)
 consumers="libeigen3-dev libfmt-dev libsundials-dev g++"

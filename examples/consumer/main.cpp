@@ -2,6 +2,7 @@
 // runtime/examples/tractor_bump.cpp prints it) and a quarter car over a road ramp.
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "eomc/input_signals.hpp"
 #include "eomc/simulation.hpp"
@@ -69,7 +70,7 @@ int main() {
   // The quarter car over a smooth 5 cm road ramp (a half cosine over 0.1 s); the rate zr' by
   // central difference, as no rate is given: the sprung mass overshoots.
   quarter_car::System car;
-  auto ramp = [](double t) { return t <= 0 ? 0.0 : t >= 0.1 ? 0.05 : 0.025 * (1 - std::cos(M_PI * t / 0.1)); };
+  auto ramp = [](double t) { return t <= 0 ? 0.0 : t >= 0.1 ? 0.05 : 0.025 * (1 - std::cos(std::numbers::pi * t / 0.1)); };
   auto road = eomc::rt::InputSignals::of<quarter_car::System>();
   road.road(quarter_car::input::zr, ramp);
   std::printf("quarter car (%s, %s), 5 cm road ramp, exact LTI at 1 ms: peak zs = %.6f m\n",

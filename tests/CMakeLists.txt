@@ -61,6 +61,15 @@ add_test(NAME output.SameBytesAcrossRuns
                  ${CMAKE_CURRENT_BINARY_DIR}/same_bytes_scratch)
 set_tests_properties(output.SameBytesAcrossRuns PROPERTIES TIMEOUT 600)
 
+# scripts/tractor.sh and scripts/test.sh share build/: the test command's configure keeps the main
+# job's compile commands (scripts/configure.sh).
+if(EOMC_PYTHON)
+  add_test(NAME scripts.SameBuildForMainJobAndTests
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/same_build_for_main_job_and_tests.sh ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/same_build_scratch)
+  set_tests_properties(scripts.SameBuildForMainJobAndTests PROPERTIES TIMEOUT 300)
+endif()
+
 # Sweeps and studies under MPI (when eomc was built with it): the same bytes on two ranks.
 if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
   add_test(NAME mpi.SameBytesOnTwoRanks

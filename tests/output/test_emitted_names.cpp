@@ -65,11 +65,12 @@ TEST(EmittedNames, TheTractorsConstantsIndexItsNames) {
 TEST(EmittedNames, TheEmittedSolverIncludesNoEigen) {
   for (const char* file : {"generated/tractor/tractor.hpp", "generated/tractor/tractor.cpp", "generated/tram/tram.cpp"}) {
     std::istringstream text(read_file(source_path(file)));
-    for (std::string line; std::getline(text, line);)
-      if (line.rfind("#include", 0) == 0)
-        EXPECT_TRUE(line == "#include <array>" || line == "#include <string_view>" || line == "#include \"eomc/emitted_linear_model.hpp\"" ||
-                    line == "#include \"tractor.hpp\"" || line == "#include \"tram.hpp\"")
-            << file << ": " << line;
+    for (std::string line; std::getline(text, line);) {
+      if (line.rfind("#include", 0) != 0) continue;
+      EXPECT_TRUE(line == "#include <array>" || line == "#include <string_view>" || line == "#include \"eomc/emitted_linear_model.hpp\"" ||
+                  line == "#include \"tractor.hpp\"" || line == "#include \"tram.hpp\"")
+          << file << ": " << line;
+    }
   }
 }
 

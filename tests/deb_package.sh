@@ -16,6 +16,7 @@ echo "Installed-Size: $(dpkg-deb -f "$deb" Installed-Size) KiB"
 files=$(dpkg-deb -c "$deb" | awk '{print $6}')
 for f in ./usr/bin/eomc ./usr/lib/libeomc_runtime.a ./usr/include/eomc/simulation.hpp \
          ./usr/include/eomc/generated_model.hpp ./usr/include/eomc/python_model.hpp \
+         ./usr/include/eomc/emitted_linear_model.hpp ./usr/include/eomc/matrix_fwd.hpp ./usr/include/eomc/input_signals.hpp \
          ./usr/include/eomc/nonlinear_model.hpp ./usr/include/eomc/nonlinear_simulation.hpp \
          ./usr/lib/cmake/eomc/eomcConfig.cmake ./usr/lib/cmake/eomc/eomcConfigVersion.cmake \
          ./usr/lib/cmake/eomc/eomc-targets.cmake ./usr/lib/cmake/eomc/eomc.cmake; do

@@ -121,6 +121,14 @@ CPP
 cmake -S "$tmp/nl" -B "$tmp/nl/build" -DCMAKE_PREFIX_PATH="$tmp/prefix" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" >/dev/null
 cmake --build "$tmp/nl/build" -j2 >/dev/null
 "$tmp/nl/build/nl" || { echo "FAIL: the installed runtime's CVODE run" >&2; exit 1; }
+# The runtime library with its debug information (the component dbg, the package eomc-dbg): a
+# Debug build of the same project links it, through eomcConfig.cmake.
+cmake --install "$build" --prefix "$tmp/prefix" --component dbg >/dev/null
+cmake -S "$tmp/nl" -B "$tmp/nl/debug" -DCMAKE_PREFIX_PATH="$tmp/prefix" -DCMAKE_BUILD_TYPE=Debug "${launcher[@]}" >/dev/null
+n=$(cmake --build "$tmp/nl/debug" -v 2>&1 | grep -c "$tmp/prefix/lib/debug/lib/libeomc_runtime.a") || true
+[ "$n" != 0 ] || { echo "FAIL: a Debug build does not link the runtime library of eomc-dbg" >&2; exit 1; }
+"$tmp/nl/debug/nl" >/dev/null || { echo "FAIL: the Debug build's CVODE run" >&2; exit 1; }
+echo "Debug builds link lib/debug/lib/libeomc_runtime.a"
 
 # The installed eomc_add_model(... PYTHON): the quarter car as a Python module; and the eomc
 # module itself from <prefix>/lib/python3/dist-packages (where /usr's python3 looks).

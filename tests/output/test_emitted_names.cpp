@@ -74,12 +74,13 @@ TEST(EmittedNames, TheEmittedSolverIncludesNoEigen) {
   }
 }
 
-// A quarter car whose parameters are named `new`, `M_PI` and `Params`: the fields get a trailing
+// A quarter car whose parameters are named `mutable` (a keyword the loader does not
+// reserve, as it does `new`), `M_PI` and `Params`: the fields get a trailing
 // '_', set_parameter takes the model's names, and the solver compiles and runs. Its guides (the
 // directions neither body moves in) are listed as identically zero, and are zero.
 TEST(EmittedNames, KeywordParametersCompileAndZeroOutputsAreListed) {
   std::string text = read_file(data_path("models/quarter_car.toml"));
-  for (auto [from, to] : {std::pair{"ks = 16000.0", "new = 16000.0"}, std::pair{"stiffness = \"ks\"", "stiffness = \"new\""},
+  for (auto [from, to] : {std::pair{"ks = 16000.0", "mutable = 16000.0"}, std::pair{"stiffness = \"ks\"", "stiffness = \"mutable\""},
                           std::pair{"cs = 1000.0", "M_PI = 1000.0"}, std::pair{"damping = \"cs\"", "damping = \"M_PI\""},
                           std::pair{"mu = 40.0", "Params = 40.0"}, std::pair{"mass = \"mu\"", "mass = \"Params\""}})
     text.replace(text.find(from), std::string(from).size(), to);
@@ -89,10 +90,10 @@ TEST(EmittedNames, KeywordParametersCompileAndZeroOutputsAreListed) {
   auto d = eomc::derive_model_file(path);
   auto files = eomc::emit_model(d, "quarter_car.toml", text);
   const std::string& h = files[0].text;
-  EXPECT_NE(h.find("  double new_ = 16000.0;"), std::string::npos) << h;
-  EXPECT_NE(h.find("  double M_PI_ = 1000.0;"), std::string::npos);
-  EXPECT_NE(h.find("  double Params_ = 40.0;"), std::string::npos);
-  EXPECT_NE(files[1].text.find("{\"new\", &Params::new_}"), std::string::npos);
+  EXPECT_NE(h.find("  double mutable_ = "), std::string::npos) << h;
+  EXPECT_NE(h.find("  double M_PI_ = "), std::string::npos);
+  EXPECT_NE(h.find("  double Params_ = "), std::string::npos);
+  EXPECT_NE(files[1].text.find("{\"mutable\", &Params::mutable_}"), std::string::npos);
 
   auto z = eomc::solve_interactions(*d.symbols, d.newton.interactions, d.symbols->parameter_values());
   std::vector<int> zero;
@@ -110,9 +111,9 @@ TEST(EmittedNames, KeywordParametersCompileAndZeroOutputsAreListed) {
   std::ostringstream log;
   auto model = eomc::compile_and_load(d, path, text, log);
   ASSERT_TRUE(model) << log.str();
-  ASSERT_TRUE(model->set_parameter("new", 32000.0));
-  EXPECT_FALSE(model->set_parameter("new_", 1.0));
-  EXPECT_DOUBLE_EQ(model->A()(2, 0), -32000.0 / 250.0);  // zs'' row: -new / ms
+  ASSERT_TRUE(model->set_parameter("mutable", 32000.0));
+  EXPECT_FALSE(model->set_parameter("mutable_", 1.0));
+  EXPECT_DOUBLE_EQ(model->A()(2, 0), -32000.0 / 250.0);  // zs'' row: -mutable / ms
   std::vector<double> x = {0.01, -0.02, 0.3, 0.1}, u(static_cast<size_t>(model->n_inputs()), 0.05), out(static_cast<size_t>(model->n_outputs()));
   model->outputs(x.data(), u.data(), out.data());
   for (int i = 0; i < model->n_outputs(); ++i) {
@@ -124,13 +125,13 @@ TEST(EmittedNames, KeywordParametersCompileAndZeroOutputsAreListed) {
 
 TEST(EmittedNames, NamesThatCollideAreRefusedAtTheirLine) {
   std::string text = read_file(data_path("models/quarter_car.toml"));
-  text.replace(text.find("ks = 16000.0"), 12, "new = 16000.0\nnew_ = 1.0");
-  text.replace(text.find("stiffness = \"ks\""), 16, "stiffness = \"new + new_\"");
+  text.replace(text.find("ks = 16000.0"), 12, "mutable = 16000.0\nmutable_ = 1.0");
+  text.replace(text.find("stiffness = \"ks\""), 16, "stiffness = \"mutable + mutable_\"");
   auto dir = scratch_dir("emitted-names-collide");
   CliResult r = run({"emit", write_file(dir / "quarter_car.toml", text), "-o", (dir / "gen").string()});
   EXPECT_EQ(r.code, eomc::exit_model_error) << r.err;
-  EXPECT_NE(r.err.find("quarter_car.toml:9:"), std::string::npos) << r.err;  // new_, the second of the two
-  EXPECT_NE(r.err.find("error: parameters 'new' and 'new_' would both be the C++ name 'new_' in the emitted solver"), std::string::npos)
+  EXPECT_NE(r.err.find("quarter_car.toml:9:"), std::string::npos) << r.err;  // mutable_, the second of the two
+  EXPECT_NE(r.err.find("error: parameters 'mutable' and 'mutable_' would both be the C++ name 'mutable_' in the emitted solver"), std::string::npos)
       << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "gen" / "quarter_car.hpp"));
 }

@@ -49,6 +49,9 @@ include(GNUInstallDirs)
 include(cmake/python.cmake)  # EOMC_PYTHON: pybind11 and the interpreter that has NumPy
 
 include(cmake/eomc.cmake)
+# Every install rule without a COMPONENT is part of the package `eomc` (cmake/package.cmake); the
+# runtime library's debug copy is the component `dbg` (the package eomc-dbg).
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME eomc)
 add_subdirectory(runtime)
 add_subdirectory(generator)
 if(EOMC_PYTHON)
@@ -64,5 +67,14 @@ endif()
 
 include(CTest)
 if(BUILD_TESTING)
-  add_subdirectory(tests)
+  # The main jobs (scripts/setup.sh build) have no test libraries; the test command installs them
+  # and configures again, adding the tests to the same build.
+  find_package(GTest QUIET)
+  find_package(nlohmann_json 3 QUIET)
+  find_package(benchmark QUIET)
+  if(GTest_FOUND AND nlohmann_json_FOUND AND benchmark_FOUND)
+    add_subdirectory(tests)
+  else()
+    message(STATUS "eomc: no tests (GoogleTest, nlohmann-json or Google Benchmark missing: scripts/setup.sh test)")
+  endif()
 endif()

@@ -18,6 +18,7 @@ add_executable(eomc_tests
   check/test_route_check.cpp
   output/test_printers.cpp
   output/test_emit.cpp
+  output/test_emitted_names.cpp
   output/test_output_safety.cpp
   output/test_generated_models.cpp
   output/test_canonical_order.cpp
@@ -40,6 +41,7 @@ add_executable(eomc_tests
   runtime/test_run_validation.cpp
   runtime/test_road_synthesis.cpp
   runtime/test_state_space.cpp
+  runtime/test_input_signals.cpp
   runtime/test_cvode_integration.cpp
   models/test_tractor.cpp
   models/test_shuttle.cpp
@@ -82,6 +84,14 @@ if(EOMC_CHROMIUM AND Python3_Interpreter_FOUND)
   set_tests_properties(view.Browser PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "[1-9][0-9]* passed, 0 failed")
 else()
   message(WARNING "chromium not found: the browser test of eomc view (view.Browser) is not added; scripts/setup.sh installs it")
+endif()
+# scripts/tractor.sh and scripts/test.sh share build/: the test command's configure keeps the main
+# job's compile commands (scripts/configure.sh).
+if(EOMC_PYTHON)
+  add_test(NAME scripts.SameBuildForMainJobAndTests
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/same_build_for_main_job_and_tests.sh ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/same_build_scratch)
+  set_tests_properties(scripts.SameBuildForMainJobAndTests PROPERTIES TIMEOUT 300)
 endif()
 
 # Sweeps and studies under MPI (when eomc was built with it): the same bytes on two ranks.

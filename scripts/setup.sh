@@ -49,7 +49,10 @@ fi
 # pins (with its integrity hash); compiled into eomc at build time, nothing fetched later.
 npm_dir="$(cd "$(dirname "$0")/.." && pwd)/third_party/npm"
 pinned="$(sed -n 's/.*"three": *"\([^"]*\)".*/\1/p' "$npm_dir/package.json")"
-installed="$(sed -n 's/^ *"version": *"\([^"]*\)".*/\1/p' "$npm_dir/node_modules/three/package.json" 2>/dev/null | head -1)"
+installed=""  # none on a fresh checkout (and under pipefail a missing file must not end the script)
+if [ -f "$npm_dir/node_modules/three/package.json" ]; then
+  installed="$(sed -n 's/^ *"version": *"\([^"]*\)".*/\1/p' "$npm_dir/node_modules/three/package.json" | head -1)"
+fi
 if [ "$installed" != "$pinned" ]; then
   echo "setup: npm ci in third_party/npm (three $pinned)"
   (cd "$npm_dir" && npm ci --no-audit --no-fund --ignore-scripts)

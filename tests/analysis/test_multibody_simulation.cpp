@@ -109,6 +109,43 @@ psi_dot = {}
   EXPECT_GT(max_tilt, alpha + 0.01);
 }
 
+TEST(MultibodySimulation, FreeBodyKeepsItsEnergyAndStopsAtItsEulerSingularity) {
+  // Torque-free tumbling (J1 < J2 < J3, rates about all three axes): the energy is conserved.
+  const std::string tumble = R"S([scenario]
+duration = 2.0
+step = 0.001
+method = "dopri5"
+rtol = 1e-12
+atol = 1e-14
+outputs = ["pitch", "energy.total"]
+
+[initial]
+x_dot = 0.3
+roll_dot = 0.4
+pitch_dot = 0.2
+yaw_dot = 2.0
+)S";
+  const CaseRun r = simulate("free_body", tumble).at(0);
+  const size_t E = column(r, "energy.total");
+  for (const auto& row : r.rows) ASSERT_NEAR(row[E] / r.rows[0][E], 1.0, 1e-10) << "t = " << row[0];
+  // Pitching steadily at 1 rad/s, the ZYX sequence reaches pitch = 90° at t = pi/2: the run stops
+  // there, naming the joint, the sequence and the angle, at the located time.
+  auto dir = scratch_dir("multibody-singular");
+  const std::string scenario = write_file(dir / "s.toml", R"S([scenario]
+duration = 3.0
+method = "dopri5"
+outputs = ["pitch"]
+
+[initial]
+pitch_dot = 1.0
+)S");
+  CliResult c = run({"simulate", data_path("models/large/free_body.toml"), scenario, "-o", (dir / "out").string()});
+  EXPECT_EQ(c.code, 6) << c.out << c.err;
+  EXPECT_NE(c.err.find("joint 'six_dof': its Euler sequence ZYX reached its singularity (pitch = ±90°) at t = 1.5707963"), std::string::npos)
+      << c.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "nominal.csv"));
+}
+
 TEST(MultibodySimulation, EmittedSolverEqualsTheInterpretedModel) {
   const std::string scenario = R"S([scenario]
 duration = 1.0

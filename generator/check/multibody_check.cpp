@@ -135,7 +135,7 @@ MultibodyCheckReport check_multibody_routes(const SymbolTable& sy, const TrigFor
         for (const auto& l : s.loads) fi += l.column(i, 0);
         f(i) = num(fi);
       }
-      return Eigen::VectorXd(M.ldlt().solve(f));
+      return Eigen::VectorXd(M.fullPivLu().solve(f));  // not LDL^T: a wrong route's M may be unsymmetric
     };
     Eigen::VectorXd qa = solve(a), qb = solve(b);
     double scale = std::max(qa.cwiseAbs().maxCoeff(), 1e-300);

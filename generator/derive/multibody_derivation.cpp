@@ -46,7 +46,10 @@ MultibodyEquations multibody_equations(const SymbolTable& sy, const MultibodyDer
     eq.f(i, 0) = trig.reduced(s.velocity(i, 0)) + trig.reduced(s.gravity(i, 0));
   }
   GiNaC::exmap tensions;  // the Newton-Euler reactions' tension symbols -> the tension laws
-  GiNaC::ex V = d.energy.V;
+  // The potential from the reference configuration (q = 0), where it is zero.
+  GiNaC::exmap reference;
+  for (const auto& q : eq.q) reference[q] = 0;
+  GiNaC::ex V = d.energy.V - d.energy.V.subs(reference, GiNaC::subs_options::no_pattern);
   for (size_t e = 0; e < m.elements.size(); ++e) {
     const Element& el = m.elements[e];
     const Spring& sp = std::get<Spring>(el.kind);

@@ -98,8 +98,15 @@ void ModelBuilder::read_joints() {
     r_.fail(m_.connections.front().loc, "a large-motion model joins its bodies by [[joints]], not [[connections]]");
   if (doc_.get("bonds")) r_.fail(r_.loc(*doc_.get("bonds")), "[bonds] are for small-motion models");
   if (doc_.get("amend")) r_.fail(r_.loc(*doc_.get("amend")), "[[amend]] is for small-motion models");
-  for (const auto& c : m_.coordinates)
+  for (const auto& c : m_.coordinates) {
     if (c.massless) r_.fail(c.loc, fmt::format("coordinate '{}': 'massless' is for small-motion models", c.name));
+    if (c.when) r_.fail(c.when->loc, fmt::format("coordinate '{}': 'when' conditions are for small-motion models", c.name));
+  }
+  // A condition could drop a body or spring that a joint names: large-motion topologies are fixed.
+  for (const auto& b : m_.bodies)
+    if (b.when) r_.fail(b.when->loc, fmt::format("body '{}': 'when' conditions are for small-motion models", b.name));
+  for (const auto& e : m_.elements)
+    if (e.when) r_.fail(e.when->loc, fmt::format("element '{}': 'when' conditions are for small-motion models", e.name));
   if (!a) r_.fail(file_loc(), "a large-motion model needs [[joints]] that connect its bodies to the ground");
   std::map<std::string, SourceLoc> used;  // coordinate -> where a joint names it
   for (const toml::node& n : *a) {
@@ -248,9 +255,10 @@ void ModelBuilder::check_joint_tree() {
       r_.fail(j.loc, fmt::format("joint '{}': body '{}' is already the child of joint '{}'; a body has one parent joint "
                                  "(closed loops are not supported yet)", j.name, j.points[1].body, it->second->name));
   }
-  for (const auto& b : m_.bodies) {
+  for (const auto& b : m_.bodies)
     if (!parent_joint.count(b.name))
       r_.fail(b.loc, fmt::format("body '{}' is the child of no joint (join it to the ground or to another body by a [[joints]] entry)", b.name));
+  for (const auto& b : m_.bodies) {
     std::set<std::string> seen;
     for (std::string at = b.name; at != "ground"; at = parent_joint.at(at)->points[0].body)
       if (!seen.insert(at).second)

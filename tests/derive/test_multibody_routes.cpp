@@ -31,6 +31,10 @@ using GiNaC::sin;
   return ::testing::AssertionSuccess();
 }
 
+// The addition formulas, since the canonical form reads sin and cos of single coordinates.
+ex sin_of_sum(const ex& a, const ex& b) { return sin(a) * cos(b) + cos(a) * sin(b); }
+ex cos_of_difference(const ex& a, const ex& b) { return cos(a) * cos(b) + sin(a) * sin(b); }
+
 Derivation large(const std::string& name) { return derive_model_file(data_path("models/large/" + name + ".toml")); }
 
 TEST(MultibodyRoutes, DoublePendulumOfBarsHasTheTextbookMassMatrix) {
@@ -48,17 +52,17 @@ TEST(MultibodyRoutes, DoublePendulumOfBarsHasTheTextbookMassMatrix) {
     EXPECT_TRUE(same_trig(trig, sys->M(0, 1), m2 * (l2 * l2 / 3 + l1 * l2 * cos(th2) / 2)));
     EXPECT_TRUE(same_trig(trig, sys->M(1, 0), sys->M(0, 1)));
     EXPECT_TRUE(same_trig(trig, sys->M(1, 1), m2 * l2 * l2 / 3));
-    // Gravity: -dV/dq with V = -g (m1 l1/2 cos th1 + m2 (l1 cos th1 + l2/2 cos(th1 + th2))).
-    EXPECT_TRUE(same_trig(trig, sys->gravity(0, 0), -g * (m1 * l1 / 2 * sin(th1) + m2 * (l1 * sin(th1) + l2 / 2 * sin(th1 + th2)))));
-    EXPECT_TRUE(same_trig(trig, sys->gravity(1, 0), -g * m2 * l2 / 2 * sin(th1 + th2)));
+    // Gravity: -dV/dq with V = -g (m1 l1/2 cos th1 + m2 (l1 cos th1 + l2/2 (cos(th1) * cos(th2) - sin(th1) * sin(th2)))).
+    EXPECT_TRUE(same_trig(trig, sys->gravity(0, 0), -g * (m1 * l1 / 2 * sin(th1) + m2 * (l1 * sin(th1) + l2 / 2 * sin_of_sum(th1, th2)))));
+    EXPECT_TRUE(same_trig(trig, sys->gravity(1, 0), -g * m2 * l2 / 2 * sin_of_sum(th1, th2)));
     // Velocity terms: h = m2 l1 l2/2 sin th2; f1 = h (2 th1' th2' + th2'^2), f2 = -h th1'^2.
     ex h = m2 * l1 * l2 / 2 * sin(th2), w1 = s.v(0), w2 = s.v(1);
     EXPECT_TRUE(same_trig(trig, sys->velocity(0, 0), h * (2 * w1 * w2 + w2 * w2)));
     EXPECT_TRUE(same_trig(trig, sys->velocity(1, 0), -h * w1 * w1));
-    // The push F along X at the tip: Q = F dx_tip/dq, x_tip = l1 sin th1 + l2 sin(th1 + th2).
+    // The push F along X at the tip: Q = F dx_tip/dq, x_tip = l1 sin th1 + l2 sin_of_sum(th1, th2).
     ex F = s.named("F");
-    EXPECT_TRUE(same_trig(trig, sys->loads.at(0).column(0, 0), F * (l1 * cos(th1) + l2 * cos(th1 + th2))));
-    EXPECT_TRUE(same_trig(trig, sys->loads.at(0).column(1, 0), F * l2 * cos(th1 + th2)));
+    EXPECT_TRUE(same_trig(trig, sys->loads.at(0).column(0, 0), F * (l1 * cos(th1) + l2 * (cos(th1) * cos(th2) - sin(th1) * sin(th2)))));
+    EXPECT_TRUE(same_trig(trig, sys->loads.at(0).column(1, 0), F * l2 * (cos(th1) * cos(th2) - sin(th1) * sin(th2))));
   }
 }
 
@@ -79,7 +83,7 @@ TEST(MultibodyRoutes, PendulumOnACartHasTheClosedFormMassMatrixAndWeights) {
     for (int i = 1; i <= 3; ++i) {
       EXPECT_TRUE(same_trig(trig, sys->M(0, i), tail(i) * l(i) * cos(th(i))));
       EXPECT_TRUE(same_trig(trig, sys->gravity(i, 0), -tail(i) * s.named("g") * l(i) * sin(th(i))));
-      for (int j = 1; j <= 3; ++j) EXPECT_TRUE(same_trig(trig, sys->M(i, j), tail(std::max(i, j)) * l(i) * l(j) * cos(th(i) - th(j))));
+      for (int j = 1; j <= 3; ++j) EXPECT_TRUE(same_trig(trig, sys->M(i, j), tail(std::max(i, j)) * l(i) * l(j) * cos_of_difference(th(i), th(j))));
     }
     EXPECT_TRUE(same_trig(trig, sys->loads.at(0).column(0, 0), s.named("F")));
   }
@@ -162,7 +166,7 @@ TEST(MultibodyProof, CheckCommandExitsZeroAndPrintGivesJson) {
   CliResult p = run({"print", data_path("models/large/pendulum.toml"), "--format", "json"});
   ASSERT_EQ(p.code, 0) << p.err;
   EXPECT_NE(p.out.find("\"M\": [\n    [\"m*l^2\"]"), std::string::npos) << p.out;
-  EXPECT_NE(p.out.find("\"f\": [\"-m*l*g*s_th\"]"), std::string::npos) << p.out;
+  EXPECT_NE(p.out.find("\"f\": [\"-g*m*s_th*l\"]"), std::string::npos) << p.out;
   CliResult statics = run({"statics", data_path("models/large/pendulum.toml")});
   EXPECT_EQ(statics.code, exit_unsupported) << statics.err;
   EXPECT_NE(statics.err.find("large-motion model"), std::string::npos) << statics.err;

@@ -118,9 +118,10 @@ MultibodyCheckReport check_multibody_routes(const SymbolTable& sy, const TrigFor
   // run integrates, with every element given the same tension at both routes (its column's norm).
   const GiNaC::exmap values = sy.parameter_values();
   for (int p = 0; p < points; ++p) {
-    GiNaC::exmap state = values;
+    GiNaC::exmap state;  // in floats: this comparison is in double, and exact rationals grow
+    for (auto [k, v] : values) state[k] = v.evalf();
     for (auto [k, v] : at[static_cast<size_t>(p)].values)
-      if (!values.count(k)) state[k] = v;
+      if (!values.count(k)) state[k] = v.evalf();
     auto solve = [&](const MultibodySystem& s) {
       Eigen::MatrixXd M(n, n);
       Eigen::VectorXd f(n);

@@ -88,11 +88,15 @@ MultibodySystem multibody_lagrange(const MultibodyKinematics& kin, const TrigFor
   }
   std::vector<GiNaC::ex> p(n);
   for (size_t i = 0; i < n; ++i) p[i] = T.diff(sy.v(i));
+  // dT/dq' is linear and homogeneous in q': M_ij = d(dT/dq'_i)/dq'_j is its value at q' = e_j
+  // (one substitution, which prunes every term without q'_j, instead of a derivative).
+  std::vector<GiNaC::exmap> unit(n);
+  for (size_t j = 0; j < n; ++j)
+    for (size_t k = 0; k < n; ++k) unit[j][sy.v(k)] = k == j ? 1 : 0;
   for (size_t i = 0; i < n; ++i) {
-    for (size_t j = 0; j < n; ++j) out.M(i, j) = p[i].diff(sy.v(j));
-    GiNaC::ex vel = trig.diff_q(T, i);
-    for (size_t j = 0; j < n; ++j) vel -= trig.diff_q(p[i], j) * sy.v(j);
-    out.velocity(i, 0) = vel;
+    for (size_t j = 0; j < n; ++j) out.M(i, j) = p[i].subs(unit[j], GiNaC::subs_options::no_pattern);
+    // dT/dq_i - (d/dt dT/dq'_i without its q'' terms) = dT/dq_i - sum_j d(dT/dq'_i)/dq_j q'_j.
+    out.velocity(i, 0) = trig.diff_q(T, i) - trig.rate_along_motion(p[i]);
     out.gravity(i, 0) = -trig.diff_q(Vg, i);
   }
 

@@ -12,10 +12,11 @@ namespace eomc {
 
 namespace {
 
-GiNaC::exmap at_rest(const MultibodyEquations& eq, const GiNaC::exmap& values, const std::vector<GiNaC::numeric>& q) {
+// The rates and inputs at zero, the parameters at `values` and, with `with_q`, the coordinates at q.
+GiNaC::exmap at_rest(const MultibodyEquations& eq, const GiNaC::exmap& values, const std::vector<GiNaC::numeric>& q, bool with_q = true) {
   GiNaC::exmap m = values;
   for (size_t i = 0; i < eq.q.size(); ++i) {
-    m[eq.q[i]] = q[i];
+    if (with_q) m[eq.q[i]] = q[i];
     m[eq.qd[i]] = 0;
   }
   for (const auto& u : eq.inputs) m[u] = 0;
@@ -42,9 +43,12 @@ MultibodyEquilibrium multibody_equilibrium(const SymbolTable& sy, const TrigForm
   if (zero) return e;
   e.at_reference = false;
   // Newton on f(q) = 0 with the exact Jacobian df/dq.
+  // f at rest (q' = 0, inputs 0) first: the velocity terms drop before anything is differentiated.
   std::vector<std::vector<GiNaC::ex>> J(n, std::vector<GiNaC::ex>(n));
-  for (size_t i = 0; i < n; ++i)
-    for (size_t j = 0; j < n; ++j) J[i][j] = trig.from_sc(trig.diff_q(trig.to_sc(eq.f(static_cast<unsigned>(i), 0)), j));
+  for (size_t i = 0; i < n; ++i) {
+    const GiNaC::ex f0 = trig.to_sc(value(eq.f(static_cast<unsigned>(i), 0), at_rest(eq, {}, std::vector<GiNaC::numeric>(n, 0), false)));
+    for (size_t j = 0; j < n; ++j) J[i][j] = trig.from_sc(trig.diff_q(f0, j));
+  }
   Eigen::VectorXd q = Eigen::VectorXd::Zero(static_cast<long>(n));
   for (e.iterations = 1; e.iterations <= 50; ++e.iterations) {
     std::vector<GiNaC::numeric> qn(n);
@@ -76,14 +80,24 @@ LinearSystem multibody_linearization(const SymbolTable& sy, const TrigForms& tri
   LinearSystem s = zero_system("Lagrange (linearized)", eq.coordinate_names, {}, eq.input_names);
   GiNaC::exmap m = at_rest(eq, values, at.q);
   auto entry = [&](const GiNaC::ex& e) { return at.at_reference ? value(e, m) : value(e, m).evalf(); };
+  // Each partial from f with everything it does not differentiate already set: K from f at rest
+  // (q' = 0, F = 0), C and B_F from f at q* (then polynomials in q' and F).
+  GiNaC::exmap at_q;
+  for (unsigned i = 0; i < n; ++i) at_q[eq.q[i]] = at.q[i];
+  GiNaC::exmap rest_only = at_rest(eq, {}, at.q, false);
   for (unsigned i = 0; i < n; ++i) {
-    const GiNaC::ex fi = trig.to_sc(eq.f(i, 0));
+    const GiNaC::ex f_rest = trig.to_sc(value(eq.f(i, 0), rest_only));
+    const GiNaC::ex f_at = value(eq.f(i, 0), at_q);
+    GiNaC::exmap inputs_zero, rates_zero;
+    for (const auto& u : eq.inputs) inputs_zero[u] = 0;
+    for (const auto& v : eq.qd) rates_zero[v] = 0;
+    const GiNaC::ex f_rates = value(f_at, inputs_zero), f_inputs = value(f_at, rates_zero);
     for (unsigned j = 0; j < n; ++j) {
       s.M(i, j) = entry(eq.M(i, j));
-      s.K(i, j) = entry(-trig.from_sc(trig.diff_q(fi, j)));
-      s.C(i, j) = entry(-trig.from_sc(fi.diff(eq.qd[j])));
+      s.K(i, j) = entry(-trig.from_sc(trig.diff_q(f_rest, j)));
+      s.C(i, j) = entry(-f_rates.diff(eq.qd[j]));
     }
-    for (unsigned k = 0; k < eq.inputs.size(); ++k) s.B_load(i, k) = entry(trig.from_sc(fi.diff(eq.inputs[k])));
+    for (unsigned k = 0; k < eq.inputs.size(); ++k) s.B_load(i, k) = entry(f_inputs.diff(eq.inputs[k]));
   }
   (void)sy;
   return s;

@@ -149,10 +149,17 @@ MultibodyNewtonEuler multibody_newton_euler(const MultibodyKinematics& kin, cons
   for (size_t i = 0; i < n; ++i) at_rest[sy.a(i)] = 0;
   s.M = GiNaC::matrix(static_cast<unsigned>(n), static_cast<unsigned>(n));
   s.velocity = GiNaC::matrix(static_cast<unsigned>(n), 1);
+  std::vector<GiNaC::exmap> unit(n);
+  for (size_t j = 0; j < n; ++j)
+    for (size_t k = 0; k < n; ++k) {
+      unit[j][sy.a(k)] = k == j ? 1 : 0;
+      unit[j][sy.v(k)] = 0;
+    }
   for (unsigned i = 0; i < n; ++i) {
-    // M's entries are the coefficients of q'' (differentiated in s, c form: see TrigForms::diff_q).
+    // M's entries are the coefficients of q'', read in s, c form.
+    // tau is M q'' - velocity terms, the latter quadratic in q': M_ij is tau at q' = 0, q'' = e_j.
     const GiNaC::ex t = trig.to_sc(tau(i, 0));
-    for (unsigned j = 0; j < n; ++j) s.M(i, j) = t.diff(sy.a(j));
+    for (unsigned j = 0; j < n; ++j) s.M(i, j) = t.subs(unit[j], GiNaC::subs_options::no_pattern);
     s.velocity(i, 0) = -t.subs(at_rest, GiNaC::subs_options::no_pattern);
   }
 

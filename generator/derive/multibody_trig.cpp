@@ -41,6 +41,20 @@ GiNaC::ex TrigForms::reduced(const GiNaC::ex& e) const {
   return from_sc(c);
 }
 
+GiNaC::ex TrigForms::rate_along_motion(const GiNaC::ex& e) const {
+  GiNaC::symbol eps("eps");
+  GiNaC::exmap moved;
+  for (size_t i = 0; i < is_angle_.size(); ++i) {
+    const GiNaC::symbol& v = symbols_.v(i);
+    moved[symbols_.x(i)] = symbols_.x(i) + eps * v;
+    if (!is_angle_[i]) continue;
+    moved[s_[i]] = s_[i] + eps * c_[i] * v;
+    moved[c_[i]] = c_[i] - eps * s_[i] * v;
+  }
+  GiNaC::exmap at_zero{{eps, 0}};
+  return e.subs(moved, GiNaC::subs_options::no_pattern).diff(eps).subs(at_zero, GiNaC::subs_options::no_pattern);
+}
+
 GiNaC::ex TrigForms::diff_q(const GiNaC::ex& e, size_t i) const {
   GiNaC::ex d = e.diff(symbols_.x(i));
   if (is_angle_[i]) d += e.diff(s_[i]) * c_[i] - e.diff(c_[i]) * s_[i];

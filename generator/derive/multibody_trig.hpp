@@ -28,6 +28,9 @@ class TrigForms {
   // polynomials. (GiNaC's own diff of sin(q) finds its derivative by throwing and catching an
   // exception per call, which dominated the derivation of long chains.)
   GiNaC::ex diff_q(const GiNaC::ex& sc_form, size_t i) const;
+  // sum_j d/dq_j (e) q'_j, the rate of an s, c form along the motion with q'' = 0, in one pass:
+  // the derivative in eps at 0 of e at q + eps q' (s_j + eps c_j q'_j, c_j - eps s_j q'_j).
+  GiNaC::ex rate_along_motion(const GiNaC::ex& sc_form) const;
 
   const std::vector<bool>& is_angle() const { return is_angle_; }
   const GiNaC::symbol& s(size_t i) const { return s_[i]; }

@@ -5,23 +5,18 @@
 
 #include <fmt/format.h>
 
+#include "output/canonical_order.hpp"
 #include "output/print_equations.hpp"
 
 namespace eomc {
 
 namespace {
 
-std::string text(const TrigForms& trig, const GiNaC::ex& e) {
-  std::ostringstream os;
-  os << GiNaC::dflt << trig.to_sc(e);
-  return os.str();
-}
+// In canonical order (canonical_order.hpp): the same text in every process, whatever GiNaC's
+// hash order there.
+std::string text(const TrigForms& trig, const GiNaC::ex& e) { return canonical_text(trig.to_sc(e)); }
 
-std::string tex(const TrigForms& trig, const GiNaC::ex& e) {
-  std::ostringstream os;
-  os << GiNaC::latex << trig.to_sc(e);
-  return os.str();
-}
+std::string tex(const TrigForms& trig, const GiNaC::ex& e) { return canonical_latex(trig.to_sc(e)); }
 
 std::string angle_legend(const MultibodyDerivation& d) {
   std::string out;

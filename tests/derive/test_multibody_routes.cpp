@@ -165,8 +165,8 @@ TEST(MultibodyProof, CheckCommandExitsZeroAndPrintGivesJson) {
   EXPECT_NE(c.out.find("routes are identical: 15 entries"), std::string::npos) << c.out;
   CliResult p = run({"print", data_path("models/large/pendulum.toml"), "--format", "json"});
   ASSERT_EQ(p.code, 0) << p.err;
-  EXPECT_NE(p.out.find("\"M\": [\n    [\"m*l^2\"]"), std::string::npos) << p.out;
-  EXPECT_NE(p.out.find("\"f\": [\"-g*m*s_th*l\"]"), std::string::npos) << p.out;
+  EXPECT_NE(p.out.find("\"M\": [\n    [\"l^2*m\"]"), std::string::npos) << p.out;
+  EXPECT_NE(p.out.find("\"f\": [\"-g*l*m*s_th\"]"), std::string::npos) << p.out;
   CliResult statics = run({"statics", data_path("models/large/pendulum.toml")});
   EXPECT_EQ(statics.code, exit_unsupported) << statics.err;
   EXPECT_NE(statics.err.find("large-motion model"), std::string::npos) << statics.err;

@@ -3,6 +3,8 @@
 // located refusals.
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include <fmt/format.h>
 
 #include "check/check_derivation.hpp"
@@ -185,6 +187,30 @@ TEST(MultibodyLinearization, PendulumSwingsAtSqrtGOverLAboutItsEquilibrium) {
   // w = sqrt(g/l) = sqrt(19.62) = 4.429447 1/s, f = w/(2 pi) = 0.704975 Hz
   EXPECT_NE(c.out.find(" 0.7050 "), std::string::npos) << c.out;
   EXPECT_NE(c.out.find(" 4.42945 "), std::string::npos) << c.out;
+}
+
+TEST(MultibodyLinearization, EqualsItsSmallMotionTwinExactly) {
+  // The third route: the large-motion double pendulum (no gravity, its spring unstressed at the
+  // reference) linearized about q = 0 against a small-motion model of the same bars and spring,
+  // written by hand with linear motions: M, C, K and B_F entry by entry, exact rationals.
+  Derivation large_model = large("double_pendulum_linearized");
+  Derivation twin = derive_model_file(data_path("models/double_pendulum_twin.toml"));
+  ASSERT_TRUE(large_model.multibody->equilibrium.at_reference);
+  const GiNaC::exmap values = twin.symbols->parameter_values();
+  const LinearSystem& a = large_model.lagrange;
+  const LinearSystem& b = twin.lagrange;
+  for (const auto& [name, x, y] : {std::tuple{"M", &a.M, &b.M}, std::tuple{"C", &a.C, &b.C}, std::tuple{"K", &a.K, &b.K},
+                                   std::tuple{"B_F", &a.B_load, &b.B_load}}) {
+    ASSERT_EQ(x->rows(), y->rows());
+    ASSERT_EQ(x->cols(), y->cols());
+    for (unsigned i = 0; i < x->rows(); ++i)
+      for (unsigned j = 0; j < x->cols(); ++j) {
+        EXPECT_TRUE(same((*x)(i, j), (*y)(i, j).subs(values))) << name << "[" << i << "," << j << "]";
+        EXPECT_TRUE(GiNaC::is_a<GiNaC::numeric>((*x)(i, j)) && GiNaC::ex_to<GiNaC::numeric>((*x)(i, j)).is_rational())
+            << name << "[" << i << "," << j << "] is not exact: " << (*x)(i, j);
+      }
+  }
+  EXPECT_FALSE(b.K(0, 0).is_zero());  // the spring's stiffness is in both: the comparison can fail
 }
 
 TEST(MultibodyLinearization, DoublePendulumWithASpringFindsItsEquilibriumByNewton) {

@@ -143,25 +143,33 @@ MultibodyNewtonEuler multibody_newton_euler(const MultibodyKinematics& kin, cons
   MultibodyNewtonEuler out;
   MultibodySystem& s = out.system;
   s.route = "Newton-Euler";
-  // sum over the subtree of the inertial forces, projected: M q'' - velocity terms.
-  GiNaC::matrix tau = project(inertial);
+  // The subtree balances of the inertial forces, projected, are M q'' - velocity terms. Each
+  // body's inertial force and moment are linear in q'': M's column j is the projection of their
+  // coefficients of q''_j (the body's values at q' = 0, q'' = e_j), the velocity terms minus the
+  // projection of their values at q'' = 0. Reading the coefficients per body, before projecting,
+  // keeps each substitution small.
   GiNaC::exmap at_rest;  // q'' = 0
   for (size_t i = 0; i < n; ++i) at_rest[sy.a(i)] = 0;
+  auto inertial_at = [&](const GiNaC::exmap& at) {
+    std::vector<AppliedForce> f = inertial;
+    for (auto& x : f)
+      for (int c = 0; c < 3; ++c) {
+        x.force[c] = trig.to_sc(x.force[c]).subs(at, GiNaC::subs_options::no_pattern);
+        x.moment[c] = trig.to_sc(x.moment[c]).subs(at, GiNaC::subs_options::no_pattern);
+      }
+    return f;
+  };
   s.M = GiNaC::matrix(static_cast<unsigned>(n), static_cast<unsigned>(n));
-  s.velocity = GiNaC::matrix(static_cast<unsigned>(n), 1);
-  std::vector<GiNaC::exmap> unit(n);
-  for (size_t j = 0; j < n; ++j)
+  for (size_t j = 0; j < n; ++j) {
+    GiNaC::exmap unit;
     for (size_t k = 0; k < n; ++k) {
-      unit[j][sy.a(k)] = k == j ? 1 : 0;
-      unit[j][sy.v(k)] = 0;
+      unit[sy.a(k)] = k == j ? 1 : 0;
+      unit[sy.v(k)] = 0;
     }
-  for (unsigned i = 0; i < n; ++i) {
-    // M's entries are the coefficients of q'', read in s, c form.
-    // tau is M q'' - velocity terms, the latter quadratic in q': M_ij is tau at q' = 0, q'' = e_j.
-    const GiNaC::ex t = trig.to_sc(tau(i, 0));
-    for (unsigned j = 0; j < n; ++j) s.M(i, j) = t.subs(unit[j], GiNaC::subs_options::no_pattern);
-    s.velocity(i, 0) = -t.subs(at_rest, GiNaC::subs_options::no_pattern);
+    GiNaC::matrix column = project(inertial_at(unit));
+    for (unsigned i = 0; i < n; ++i) s.M(i, static_cast<unsigned>(j)) = column(i, 0);
   }
+  s.velocity = project(inertial_at(at_rest)).mul_scalar(-1);
 
   const Vec3 g = gravity_vector(sy);
   std::vector<AppliedForce> weights;

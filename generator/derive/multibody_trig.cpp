@@ -35,7 +35,21 @@ bool TrigForms::canonical(const GiNaC::ex& e, GiNaC::ex& out, size_t max_terms) 
   return true;
 }
 
+namespace {
+
+// The number of nodes of e's tree, counted up to `cap` (shared subtrees counted each time).
+size_t tree_size(const GiNaC::ex& e, size_t cap) {
+  size_t count = 1;
+  for (size_t i = 0; i < e.nops() && count < cap; ++i) count += tree_size(e.op(i), cap - count);
+  return count;
+}
+
+}  // namespace
+
 GiNaC::ex TrigForms::reduced(const GiNaC::ex& e) const {
+  // Expanding a large tree only to find its expansion over budget costs more than the rest of
+  // the derivation of a long chain: such expressions stay as derived.
+  if (tree_size(e, 4000) >= 4000) return from_sc(e);
   GiNaC::ex c;
   if (!canonical(e, c, 2000)) return from_sc(e);
   return from_sc(c);

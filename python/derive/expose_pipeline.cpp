@@ -23,6 +23,9 @@ py::dict derive(const std::filesystem::path& path, const py::dict& set, bool che
   Model model = load_model(path.string());
   Overrides o = overrides_for(model, set);
   Derivation d = derive_without_gil(std::move(model), o);
+  // Its matrices would be the linearization, not the model's equations M(q) q'' = f: refused
+  // until the Python side carries M(q) and f (eomc check, print and simulate take the model).
+  require_small_motion(d, "eomc.derive");
   if (check) {  // as `eomc print`: equations whose routes disagree are refused (exit_code 4)
     py::gil_scoped_release nogil;
     require_identical_routes(d);

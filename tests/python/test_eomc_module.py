@@ -111,3 +111,10 @@ def test_numpy_scalars_and_paths_in_set(paths):
     np.testing.assert_array_equal(a["M"], b["M"])
     with pytest.raises(TypeError):
         eomc.derive(paths["quarter_car"], set={"ks": np.bool_(True)})
+
+
+def test_a_large_motion_model_is_refused_not_linearized_silently(paths):
+    # Its linear matrices would be the linearization about the equilibrium, not M(q) q'' = f.
+    pendulum = paths["source"] / "tests" / "data" / "models" / "large" / "pendulum.toml"
+    with pytest.raises(eomc.ModelError, match="large-motion model"):
+        eomc.derive(pendulum)

@@ -279,6 +279,9 @@ void add_run(SceneCase& c, const Derivation& d, const Scenario& sc, const CaseRu
 Scene build_scene(const ViewRequest& req, std::ostream& err) {
   Scene scene;
   Model model = load_model(req.model_path);
+  // The scene moves bodies by small-motion kinematics: a large-motion model would stand still.
+  if (model.large_motion)
+    throw unsupported({model.file, 1, 1}, fmt::format("eomc view of a large-motion model ('{}': its bodies move by finite rotations)", model.name));
   scene.model_file = model.file;
   scene.name = model.name;
   scene.title = model.title;

@@ -169,6 +169,10 @@ TEST(MultibodyProof, CheckCommandExitsZeroAndPrintGivesJson) {
   ASSERT_EQ(p.code, 0) << p.err;
   EXPECT_NE(p.out.find("\"M\": [\n    [\"l^2*m\"]"), std::string::npos) << p.out;
   EXPECT_NE(p.out.find("\"f\": [\"-g*l*m*s_th\"]"), std::string::npos) << p.out;
+  auto dir = scratch_dir("multibody-view");
+  CliResult view = run({"view", data_path("models/large/pendulum.toml"), "-o", dir.string()});
+  EXPECT_EQ(view.code, exit_unsupported) << view.err;  // not a scene that stands still
+  EXPECT_FALSE(std::filesystem::exists(dir / "view.html"));
   CliResult statics = run({"statics", data_path("models/large/pendulum.toml")});
   EXPECT_EQ(statics.code, exit_unsupported) << statics.err;
   EXPECT_NE(statics.err.find("large-motion model"), std::string::npos) << statics.err;

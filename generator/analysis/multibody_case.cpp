@@ -94,38 +94,15 @@ CaseRun run_multibody_case(const SimulateRequest& req, const Scenario& sc, const
   const std::vector<std::string>& coords = eq.coordinate_names;
   const auto n = static_cast<Eigen::Index>(coords.size());
 
-  rt::SimulationProblem linear;  // the scenario's inputs and initial state, as for a linear run
-  set_scenario_inputs(linear, sc, compile_inputs(sc, *d.symbols), coords, nullptr);
-  rt::NonlinearProblem p;
-  p.inputs = linear.inputs;
-  p.breakpoints = linear.breakpoints;
-  p.x0 = linear.x0;
-  p.t0 = linear.t0;
-  p.t1 = linear.t1;
-
-  rt::NonlinearOptions o;
-  const CaseIntegration ci = case_integration(req, sc, c);
-  if (ci.method == "exponential")
-    throw ModelError(c.method || !req.method.empty() ? c.loc : sc.loc,
-                     fmt::format("case '{}': the exponential method integrates linear models; a large-motion model runs with "
-                                 "rkg, rk4, dopri5 or cvode",
-                                 c.name),
-                     req.method.empty() ? exit_model_error : exit_usage);
-  if (!rt::parse_method(ci.method, o.method)) internal_bug("method '" + ci.method + "' not parsed");
-  o.h = ci.h;
-  o.output_interval = o.h * sc.output_every;
-  o.rtol = ci.rtol;
-  o.atol = ci.atol;
-  const bool fixed = o.method == rt::Method::rkg || o.method == rt::Method::rk4;
-  const double per_sample = static_cast<double>(2 * n + model.n_inputs() + model.n_outputs() + static_cast<int>(sc.outputs.size()) + 1);
-  require_run_fits(sc, c, std::ceil(sc.duration / o.output_interval) + 1, per_sample);
-  if (fixed) require_run_fits(sc, c, std::ceil(sc.duration / o.h) + 1, static_cast<double>(2 * n + 1));
+  NonlinearCaseSetup setup = nonlinear_case_setup(req, sc, c, *d.symbols, coords, nullptr, Eigen::VectorXd(), model,
+                                                   "a large-motion model runs with rkg, rk4, dopri5 or cvode", "large motion");
+  const rt::NonlinearProblem& p = setup.problem;
+  const rt::NonlinearOptions& o = setup.options;
 
   CaseRun run;
   run.name = c.name;
   run.nonlinear = false;  // no switching functions: no events or loss files
-  run.method = fixed ? fmt::format("{} at h = {} s (large motion)", rt::method_name(o.method), o.h)
-                     : fmt::format("{} at rtol = {:g}, atol = {:g} (large motion)", rt::method_name(o.method), o.rtol, o.atol);
+  run.method = setup.method;
   if (emitted) run.method += ", emitted solver";
   rt::NonlinearResult r = rt::simulate_nonlinear(model, p, o);
   const SourceLoc at{sc.file, c.loc.line, c.loc.column};

@@ -11,32 +11,26 @@
 
 namespace eomc {
 
-CaseRun run_nonlinear_case(const SimulateRequest& req, const Scenario& sc, const ScenarioCase& c, const Derivation& d,
-                           std::shared_ptr<const rt::RoadSynthesis> road, const rt::NonlinearModel* compiled) {
-  const Equilibrium eq = equilibrium_of(d);
-  const Eigen::VectorXd& xs = eq.x;
-  const rt::NonlinearModel& model = compiled ? *compiled : *eq.model;
-  const int nz = eq.model->linear_part().n_outputs();
-  const std::vector<std::string>& coords = d.solved.coordinates;
-  const auto n = static_cast<Eigen::Index>(coords.size());
-
-  // The scenario's inputs and initial deviations, as for a linear run.
+NonlinearCaseSetup nonlinear_case_setup(const SimulateRequest& req, const Scenario& sc, const ScenarioCase& c, const SymbolTable& symbols,
+                                        const std::vector<std::string>& coordinates, std::shared_ptr<const rt::RoadSynthesis> road,
+                                        const Eigen::VectorXd& x_offset, const rt::NonlinearModel& model,
+                                        const std::string& exponential_refusal, const char* kind) {
+  NonlinearCaseSetup s;
+  // The scenario's inputs and initial state, as for a linear run.
   rt::SimulationProblem linear;
-  set_scenario_inputs(linear, sc, compile_inputs(sc, *d.symbols), coords, road);
-  rt::NonlinearProblem p;
+  set_scenario_inputs(linear, sc, compile_inputs(sc, symbols), coordinates, road);
+  rt::NonlinearProblem& p = s.problem;
   p.inputs = linear.inputs;
   p.breakpoints = linear.breakpoints;
-  p.x0 = xs + linear.x0;
+  p.x0 = x_offset.size() ? Eigen::VectorXd(x_offset + linear.x0) : linear.x0;
   p.t0 = linear.t0;
   p.t1 = linear.t1;
 
-  rt::NonlinearOptions o;
+  rt::NonlinearOptions& o = s.options;
   const CaseIntegration ci = case_integration(req, sc, c);
   if (ci.method == "exponential")
     throw ModelError(c.method || !req.method.empty() ? c.loc : sc.loc,
-                     fmt::format("case '{}': the exponential method integrates linear models; a model with force laws runs with "
-                                 "rkg, rk4, dopri5 or cvode (BDF, for stiff runs), or give the case linearized = true",
-                                 c.name),
+                     fmt::format("case '{}': the exponential method integrates linear models; {}", c.name, exponential_refusal),
                      req.method.empty() ? exit_model_error : exit_usage);
   if (!rt::parse_method(ci.method, o.method)) internal_bug("method '" + ci.method + "' not parsed");
   o.h = ci.h;
@@ -47,16 +41,34 @@ CaseRun run_nonlinear_case(const SimulateRequest& req, const Scenario& sc, const
   const bool fixed = o.method == rt::Method::rkg || o.method == rt::Method::rk4;
   // The samples (state, inputs, outputs) and the every-step trace the runtime keeps, bounded
   // before the run allocates them.
-  const double steps = fixed ? std::ceil(sc.duration / o.h) : 0;
-  const double per_sample = static_cast<double>(2 * n + model.n_inputs() + model.n_outputs() + static_cast<int>(sc.outputs.size()) + 1);
+  const double per_sample =
+      static_cast<double>(model.n_states() + model.n_inputs() + model.n_outputs() + static_cast<int>(sc.outputs.size()) + 1);
   require_run_fits(sc, c, std::ceil(sc.duration / o.output_interval) + 1, per_sample);
-  if (fixed) require_run_fits(sc, c, steps + 1, static_cast<double>(2 * n + 1));
+  if (fixed) require_run_fits(sc, c, std::ceil(sc.duration / o.h) + 1, static_cast<double>(model.n_states() + 1));
+  s.method = fixed ? fmt::format("{} at h = {} s ({})", rt::method_name(o.method), o.h, kind)
+                   : fmt::format("{} at rtol = {:g}, atol = {:g} ({})", rt::method_name(o.method), o.rtol, o.atol, kind);
+  return s;
+}
+
+CaseRun run_nonlinear_case(const SimulateRequest& req, const Scenario& sc, const ScenarioCase& c, const Derivation& d,
+                           std::shared_ptr<const rt::RoadSynthesis> road, const rt::NonlinearModel* compiled) {
+  const Equilibrium eq = equilibrium_of(d);
+  const Eigen::VectorXd& xs = eq.x;
+  const rt::NonlinearModel& model = compiled ? *compiled : *eq.model;
+  const int nz = eq.model->linear_part().n_outputs();
+  const std::vector<std::string>& coords = d.solved.coordinates;
+  const auto n = static_cast<Eigen::Index>(coords.size());
+
+  NonlinearCaseSetup setup = nonlinear_case_setup(
+      req, sc, c, *d.symbols, coords, road, xs, model,
+      "a model with force laws runs with rkg, rk4, dopri5 or cvode (BDF, for stiff runs), or give the case linearized = true", "nonlinear");
+  const rt::NonlinearProblem& p = setup.problem;
+  const rt::NonlinearOptions& o = setup.options;
 
   CaseRun run;
   run.name = c.name;
   run.nonlinear = true;
-  run.method = fixed ? fmt::format("{} at h = {} s (nonlinear)", rt::method_name(o.method), o.h)
-                     : fmt::format("{} at rtol = {:g}, atol = {:g} (nonlinear)", rt::method_name(o.method), o.rtol, o.atol);
+  run.method = setup.method;
   if (compiled) run.method += ", emitted solver";
   rt::NonlinearResult r = rt::simulate_nonlinear(model, p, o);
   if (r.status != rt::NonlinearStatus::ok)

@@ -14,6 +14,7 @@
 #include "analysis/scenario.hpp"
 #include "analysis/section_stresses.hpp"
 #include "derive/pipeline.hpp"
+#include "eomc/nonlinear_simulation.hpp"
 #include "eomc/road_synthesis.hpp"
 #include "eomc/nonlinear_model.hpp"
 #include "eomc/simulation.hpp"
@@ -85,6 +86,21 @@ std::map<std::string, GiNaC::numeric> case_overrides(const SimulateRequest& req,
 // The scenario's [road] synthesized for a derivation: the road file's PSD and wheels, the wheel
 // inputs' columns in the model's input order [y..., y_dot..., F...].
 rt::RoadSynthesis synthesize_scenario_road(const Scenario& scenario, const Derivation& d);
+
+// What a nonlinear case (force laws, large motion) integrates: the scenario's inputs and initial
+// state over `coordinates` (plus `x_offset`, the equilibrium, when it is not empty), the
+// integrator's options (request over case over scenario; the exponential method refused with
+// "...linear models; <exponential_refusal>"), the run's samples bounded for `model`, and the
+// method as the report states it ("dopri5 at rtol = 1e-09, atol = 1e-12 (<kind>)").
+struct NonlinearCaseSetup {
+  rt::NonlinearProblem problem;
+  rt::NonlinearOptions options;
+  std::string method;
+};
+NonlinearCaseSetup nonlinear_case_setup(const SimulateRequest& req, const Scenario& sc, const ScenarioCase& c, const SymbolTable& symbols,
+                                        const std::vector<std::string>& coordinates, std::shared_ptr<const rt::RoadSynthesis> road,
+                                        const Eigen::VectorXd& x_offset, const rt::NonlinearModel& model,
+                                        const std::string& exponential_refusal, const char* kind);
 
 // One case of a model with force laws, integrated nonlinear from its static equilibrium
 // (analysis/nonlinear_case.cpp): coordinates as deviations from that equilibrium, interaction

@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-#include "derive/linear_form.hpp"
+#include "derive/solve.hpp"
 #include "model/model_error.hpp"
 
 namespace eomc {
@@ -35,11 +35,7 @@ namespace {
 
 const Mat3 identity3() { return GiNaC::ex_to<GiNaC::matrix>(GiNaC::unit_matrix(3)); }
 
-double numeric_value(const GiNaC::ex& e, const GiNaC::exmap& values) {
-  GiNaC::ex v = e.subs(values, GiNaC::subs_options::no_pattern).evalf();
-  if (!GiNaC::is_a<GiNaC::numeric>(v)) internal_bug("parameter expression did not evaluate: " + to_text(e));
-  return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
-}
+double numeric_value(const GiNaC::ex& e, const GiNaC::exmap& values) { return to_double(e.subs(values, GiNaC::subs_options::no_pattern)); }
 
 }  // namespace
 

@@ -17,6 +17,15 @@ Vec3 gravity_vector(const SymbolTable& symbols) {
   return g;
 }
 
+LoadVectors load_vectors(const SymbolTable& symbols, const Load& l) {
+  const std::string who = fmt::format("load '{}'", l.name);
+  LoadVectors out{{0, 0, 0}, {0, 0, 0}};
+  for (int i = 0; i < 3; ++i) out.force[i] = symbols.parse(l.force[i], scope_parameters | scope_load_inputs, who + " force");
+  if (l.moment)
+    for (int i = 0; i < 3; ++i) out.moment[i] = symbols.parse((*l.moment)[i], scope_parameters | scope_load_inputs, who + " moment");
+  return out;
+}
+
 GiNaC::ex spring_stiffness(const SymbolTable& symbols, const Element& e, const Spring& s) {
   return symbols.parse(s.stiffness, scope_parameters, fmt::format("element '{}' stiffness", e.name));
 }
@@ -114,11 +123,7 @@ MultibodySystem multibody_lagrange(const MultibodyKinematics& kin, const TrigFor
   }
 
   for (const Load& l : m.loads) {
-    std::string who = fmt::format("load '{}'", l.name);
-    Vec3 F, Mo{0, 0, 0};
-    for (int i = 0; i < 3; ++i) F[i] = sy.parse(l.force[i], scope_parameters | scope_load_inputs, who + " force");
-    if (l.moment)
-      for (int i = 0; i < 3; ++i) Mo[i] = sy.parse((*l.moment)[i], scope_parameters | scope_load_inputs, who + " moment");
+    const auto [F, Mo] = load_vectors(sy, l);
     Vec3 r = sc(kin.point_position(l.point));
     const auto& body = kin.bodies()[static_cast<size_t>(kin.body_index(l.point.body))];
     const Mat3 R = sc_matrix(body.R);

@@ -18,6 +18,11 @@ MultibodySystem multibody_lagrange(const MultibodyKinematics& kin, const TrigFor
 
 // The parsed gravity vector (zero without [model] gravity).
 Vec3 gravity_vector(const SymbolTable& symbols);
+// A load's force and moment (zero without one) in the ground's axes, of the parameters and inputs.
+struct LoadVectors {
+  Vec3 force, moment;
+};
+LoadVectors load_vectors(const SymbolTable& symbols, const Load& load);
 // A spring's free length: its `length`, else its ends' distance at reference.
 GiNaC::ex free_length(const MultibodyKinematics& kin, const Element& e, const Spring& s);
 // The stiffness and damping of a large-motion spring.

@@ -25,7 +25,8 @@ GiNaC::exmap at_rest(const MultibodyEquations& eq, const GiNaC::exmap& values, c
 
 GiNaC::ex value(const GiNaC::ex& e, const GiNaC::exmap& m) { return e.subs(m, GiNaC::subs_options::no_pattern); }
 
-double to_double(const GiNaC::ex& e) {
+// NaN where the value is not a real number (Newton stops on it), unlike solve.hpp's to_double.
+double real_or_nan(const GiNaC::ex& e) {
   GiNaC::ex v = e.evalf();
   if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real()) return NAN;
   return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
@@ -57,8 +58,8 @@ MultibodyEquilibrium multibody_equilibrium(const SymbolTable& sy, const TrigForm
     Eigen::VectorXd f(static_cast<long>(n));
     Eigen::MatrixXd A(static_cast<long>(n), static_cast<long>(n));
     for (size_t i = 0; i < n; ++i) {
-      f(static_cast<long>(i)) = to_double(value(eq.f(static_cast<unsigned>(i), 0), m));
-      for (size_t j = 0; j < n; ++j) A(static_cast<long>(i), static_cast<long>(j)) = to_double(value(J[i][j], m));
+      f(static_cast<long>(i)) = real_or_nan(value(eq.f(static_cast<unsigned>(i), 0), m));
+      for (size_t j = 0; j < n; ++j) A(static_cast<long>(i), static_cast<long>(j)) = real_or_nan(value(J[i][j], m));
     }
     Eigen::VectorXd step = A.fullPivLu().solve(-f);
     if (!step.allFinite()) break;
@@ -85,12 +86,12 @@ LinearSystem multibody_linearization(const SymbolTable& sy, const TrigForms& tri
   GiNaC::exmap at_q;
   for (unsigned i = 0; i < n; ++i) at_q[eq.q[i]] = at.q[i];
   GiNaC::exmap rest_only = at_rest(eq, {}, at.q, false);
+  GiNaC::exmap inputs_zero, rates_zero;
+  for (const auto& u : eq.inputs) inputs_zero[u] = 0;
+  for (const auto& v : eq.qd) rates_zero[v] = 0;
   for (unsigned i = 0; i < n; ++i) {
     const GiNaC::ex f_rest = trig.to_sc(value(eq.f(i, 0), rest_only));
     const GiNaC::ex f_at = value(eq.f(i, 0), at_q);
-    GiNaC::exmap inputs_zero, rates_zero;
-    for (const auto& u : eq.inputs) inputs_zero[u] = 0;
-    for (const auto& v : eq.qd) rates_zero[v] = 0;
     const GiNaC::ex f_rates = value(f_at, inputs_zero), f_inputs = value(f_at, rates_zero);
     for (unsigned j = 0; j < n; ++j) {
       s.M(i, j) = entry(eq.M(i, j));

@@ -192,11 +192,7 @@ MultibodyNewtonEuler multibody_newton_euler(const MultibodyKinematics& kin, cons
     external.push_back({a, ra, scaled(d, TL), {0, 0, 0}});
   }
   for (const Load& l : m.loads) {
-    std::string who = fmt::format("load '{}'", l.name);
-    Vec3 F, Mo{0, 0, 0};
-    for (int i = 0; i < 3; ++i) F[i] = sy.parse(l.force[i], scope_parameters | scope_load_inputs, who + " force");
-    if (l.moment)
-      for (int i = 0; i < 3; ++i) Mo[i] = sy.parse((*l.moment)[i], scope_parameters | scope_load_inputs, who + " moment");
+    const auto [F, Mo] = load_vectors(sy, l);
     AppliedForce f{kin.body_index(l.point.body), kin.point_position(l.point), F, Mo};
     s.loads.push_back({l.name, l.loc, project({f})});
     external.push_back(f);
